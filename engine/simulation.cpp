@@ -89,6 +89,7 @@ struct Simulation::Impl {
   double contact_erp = 0.2;
   double contact_cfm = 1e-5;
   double hand_object_mu = 1;
+  double rolling_resistance = 0, spinning_resistance = 0;
   bool self_collision = true;
   bool targets_dirty = true;
 };
@@ -183,6 +184,8 @@ void Simulation::build() {
   m.contact_erp = h * kc / (h * kc + dc);
   m.contact_cfm = 1.0 / (h * kc + dc);
   m.hand_object_mu = std::sqrt(hand_.friction * task_.config().object_friction);
+  m.rolling_resistance = task_.config().rolling_resistance;
+  m.spinning_resistance = task_.config().spinning_resistance;
 
   // Implicit PD (paper Eq. 1) as a spring-damper on the joint stops (guide §3).
   for (int i = 0; i < kNumJoints; ++i) {
@@ -349,6 +352,14 @@ void Simulation::collide() {
     contact.surface.mu = cand.hand_object ? m.hand_object_mu : hand_.friction;
     contact.surface.soft_erp = m.contact_erp;
     contact.surface.soft_cfm = m.contact_cfm;
+    if (cand.hand_object && (m.rolling_resistance > 0 || m.spinning_resistance > 0)) {
+      // Soft skin: a deformed fingertip or palm resists rolling and spinning of the object
+      // (the "soft finger contacts" of the paper's §6). With Approx1_N the limit is rho * N.
+      contact.surface.mode |= dContactRolling | dContactAxisDep;
+      contact.surface.mu2 = contact.surface.mu;
+      contact.surface.rho = contact.surface.rho2 = m.rolling_resistance;
+      contact.surface.rhoN = m.spinning_resistance;
+    }
     dJointID j = dJointCreateContact(m.world, m.contact_group, &contact);
     dJointAttach(j, dGeomGetBody(cand.g1), dGeomGetBody(cand.g2));
     if (cand.hand_object) {

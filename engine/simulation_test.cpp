@@ -378,6 +378,33 @@ TEST_F(SimulationTest, BallFallsFromTheShippedHandHeldFlat) {
   EXPECT_TRUE(episode.stats().dropped);
 }
 
+// Soft skin (rolling resistance rho, task data) against the closed form: a ball of radius r
+// on a flat palm tilted by theta stays put iff rho * N >= m g sin(theta) * r, i.e.
+// tan(theta) <= rho / r; with rigid contacts it rolls at any tilt.
+TEST_F(SimulationTest, SoftSkinHoldsABallBelowTheClosedFormTilt) {
+  const TaskConfig& shipped = ball_->task->config();
+  const double rho = shipped.rolling_resistance, r = shipped.object_radius;
+  ASSERT_GT(rho, 0);
+  const double critical = std::atan(rho / r);
+  auto drift_on_flat_palm = [&](double tilt, double rolling) {
+    TaskConfig config = shipped;
+    config.rolling_resistance = rolling;
+    config.hand_to_world.linear() = Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitY()).matrix();
+    // On the middle of the palm, clear of the fingers.
+    config.object_position = Eigen::Vector3d(0, 0, ball_->hand.palm_half_extents.z() + r + 1e-4);
+    const BallTask task(config);
+    Simulation sim(ball_->hand, ball_->world, task, ball_->poses.get("flat_spread"));
+    sim.set_targets(ball_->poses.get("flat_spread"));
+    for (int i = 0; i < steps_for(0.3, ball_->world); ++i) sim.step();
+    const Eigen::Vector3d settled = sim.object_state().position;
+    for (int i = 0; i < steps_for(1.0, ball_->world); ++i) sim.step();
+    return (sim.object_state().position - settled).norm();
+  };
+  EXPECT_LT(drift_on_flat_palm(0.8 * critical, rho), 5e-4) << "soft skin below the critical tilt";
+  EXPECT_GT(drift_on_flat_palm(1.25 * critical, rho), 5e-3) << "soft skin above the critical tilt";
+  EXPECT_GT(drift_on_flat_palm(0.8 * critical, 0), 5e-3) << "rigid contact below the critical tilt";
+}
+
 TEST_F(SimulationTest, TimeAndStepsCount) {
   Simulation sim(knob_->hand, knob_->world, *knob_->task, knob_->start_pose());
   EXPECT_EQ(sim.steps(), 0);

@@ -52,6 +52,8 @@ TaskConfig load_task_config(const std::string& file) {
   } else if (shape == "free_sphere") {
     c.object_kind = ObjectKind::kFreeSphere;
     c.drop_distance = object.at("drop_distance").number_in(0.005, 1);
+    c.rolling_resistance = object.at("rolling_resistance").number_in(0, 0.05);
+    c.spinning_resistance = object.at("spinning_resistance").number_in(0, 0.05);
     const JsonReader goal = root.at("goal");
     c.goal_max_rotation = goal.at("max_rotation").number_in(0, M_PI);
     c.goal_max_offset = goal.at("max_offset").number_in(0, 0.1);

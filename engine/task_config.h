@@ -36,6 +36,10 @@ struct TaskConfig {
   double hinge_friction_torque = 0.0;
   /// Ball: a ball farther than this from its start (m, hand frame) has left the hand.
   double drop_distance = 0.1;
+  /// Ball: rolling and spinning resistance of a soft skin contact (m): the contact resists a
+  /// rolling or spinning torque up to this length times its normal force (0 = rigid contact).
+  double rolling_resistance = 0.0;
+  double spinning_resistance = 0.0;
 
   /// Knob goal range (rad, absolute) and default.
   double goal_angle_min = -M_PI;

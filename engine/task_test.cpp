@@ -184,6 +184,8 @@ TEST(TaskConfig, ShippedFilesLoad) {
   const TaskConfig b = load_task_config(kAssets + "/tasks/ball.json");
   EXPECT_EQ(b.object_kind, ObjectKind::kFreeSphere);
   EXPECT_DOUBLE_EQ(b.drop_distance, 0.07);
+  EXPECT_GT(b.rolling_resistance, 0);
+  EXPECT_EQ(k.rolling_resistance, 0);  // a hinged dial has no rolling contact to soften
   // ypr (0, 12, 0) degrees: the fingers (+x) point 12 degrees below the horizon.
   EXPECT_NEAR((b.hand_to_world.linear() * Eigen::Vector3d::UnitX()).z(), -std::sin(12 * M_PI / 180),
               1e-12);
@@ -217,6 +219,17 @@ TEST(TaskConfig, BadFieldsNameFileAndField) {
             file + ": object.mass: expected a number in [0.001, 10], got -1");
   EXPECT_EQ(error_after([](nlohmann::json& d) { d["grasp"]["friction_cone_edges"] = 2; }),
             file + ": grasp.friction_cone_edges: expected an integer in [3, 64], got 2");
+  const std::string ball_file = (dir / "ball.json").string();
+  nlohmann::json ball = JsonReader::parse_file(kAssets + "/tasks/ball.json");
+  ball["object"]["rolling_resistance"] = 0.5;
+  std::ofstream(ball_file) << ball.dump();
+  try {
+    load_task_config(ball_file);
+    ADD_FAILURE() << "a 0.5 m rolling resistance loaded";
+  } catch (const AssetError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              ball_file + ": object.rolling_resistance: expected a number in [0, 0.05], got 0.5");
+  }
   std::filesystem::remove_all(dir);
 }
 

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "engine/asset_error.h"
+#include "policy/evaluation.h"
 
 namespace fg {
 
@@ -13,6 +14,8 @@ LearningSetup make_learning_setup(const Assets& assets) {
   s.rollout.controller = load_controller_params(config);
   s.rollout.objective = load_objective_params(config);
   s.optimizer = load_optimizer_params(config);
+  // The optimiser's hold check is the evaluation's success criterion: held for hold_seconds.
+  s.rollout.hold_check_seconds = load_eval_params(config).hold_seconds;
   std::array<JointVector, 3> initial;
   for (int i = 0; i < 3; ++i) {
     try {

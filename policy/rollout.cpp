@@ -5,6 +5,28 @@
 
 namespace fg {
 
+namespace {
+
+// Keeps the hand where it is for the hold check and reports whether the goal is still held.
+bool hold_check(Simulation& sim, const Task& task, const Goal& goal,
+                const RolloutSettings& settings, double tolerance, RolloutResult& r) {
+  const int steps = static_cast<int>(std::lround(settings.hold_check_seconds / sim.dt()));
+  for (int i = 0; i < steps; ++i) {
+    if (sim.step() == StepStatus::kResetAfterNaN) {
+      r.dropped = true;
+      return false;
+    }
+    ++r.steps;
+    if (task.dropped(sim.object_state())) {
+      r.dropped = true;
+      return false;
+    }
+  }
+  return task.error(sim.object_state(), goal) <= tolerance;
+}
+
+}  // namespace
+
 RolloutResult run_cycle(Simulation& sim, const SimSnapshot& start, const Goal& goal,
                         const GaitPoses& poses, const RolloutSettings& settings) {
   const Task& task = sim.task();
@@ -79,7 +101,9 @@ RolloutResult run_cycle(Simulation& sim, const SimSnapshot& start, const Goal& g
     ControllerInputs in{q, sim.joint_velocities().norm(), error, dt};
     const ControllerEvent e = update_controller(cp, in, state);
     if (state.holding) {
-      r.holding = true;
+      // The controller holds in release (it leaves actuate for release on reaching the goal).
+      sim.set_targets(poses.pose[static_cast<int>(state.phase)]);
+      r.holding = hold_check(sim, task, goal, settings, cp.goal_tolerance, r);
       break;
     }
     if (e.transitioned) {
@@ -103,6 +127,15 @@ RolloutResult run_cycle(Simulation& sim, const SimSnapshot& start, const Goal& g
 
   r.object_after = sim.object_state();
   r.error_after = task.error(r.object_after, goal);
+  if (!r.dropped && !r.holding && task.config().object_kind == ObjectKind::kFreeSphere) {
+    // A release can fling the ball, which leaves the hand only after the cycle ended: look
+    // ahead with the hand still and count that as a drop, then rewind to the cycle's end.
+    const SimSnapshot end = sim.save();
+    RolloutResult lookahead;
+    hold_check(sim, task, goal, settings, cp.goal_tolerance, lookahead);
+    r.dropped = lookahead.dropped;
+    sim.restore(end);
+  }
   if (!actuation_done) {
     r.error_after_actuation = r.error_after;
     r.object_after_actuation = r.object_after;

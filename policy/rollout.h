@@ -20,6 +20,10 @@ struct RolloutSettings {
   ControllerParams controller;
   ObjectiveParams objective;
   ValueFunction value;
+  /// A cycle that reaches the goal is simulated this much longer (s) with the hand holding,
+  /// and scored by where the object is then: a flick through the goal must not score as a hold.
+  /// Other cycles of a task that can drop look this far ahead for a drop (a flung ball).
+  double hold_check_seconds = 0;
 };
 
 /// Outcome of one cycle.
@@ -29,7 +33,7 @@ struct RolloutResult {
   bool dropped = false;
   /// Approach reached Qbar.
   bool reached_quality = false;
-  /// The goal was reached and the hand holds.
+  /// The goal was reached and was still within tolerance after the hold check.
   bool holding = false;
   int steps = 0;
   /// Duration of each phase (s) and why each ended.

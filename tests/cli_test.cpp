@@ -367,6 +367,23 @@ TEST_F(CliTest, KnobPowerGraspReportsContacts) {
   for (const auto& x : j.at("object").at("position")) EXPECT_LT(std::abs(x.get<double>()), 1e-6);
 }
 
+// --chain optimises cycles one after another, each from where the last ended: the next
+// cycle starts with the error the previous one left.
+TEST_F(CliTest, OptimizeChainContinuesFromWhereTheLastCycleEnded) {
+  const json j = run_json(run({"optimize", "--assets", kAssets, "--task", "ball", "--goal-quat",
+                               "0.7071068,0.7071068,0,0", "--generations", "2", "--threads", "1",
+                               "--chain", "3", "--json"}));
+  const json& chain = j.at("chain");
+  ASSERT_GE(chain.size(), 1u);
+  ASSERT_LE(chain.size(), 3u);
+  EXPECT_DOUBLE_EQ(chain[0].at("orientation_error_before").get<double>(), M_PI / 2);
+  for (size_t c = 1; c < chain.size(); ++c) {
+    EXPECT_DOUBLE_EQ(chain[c].at("orientation_error_before").get<double>(),
+                     chain[c - 1].at("orientation_error_after").get<double>());
+  }
+  EXPECT_EQ(chain.back(), j.at("progress"));
+}
+
 TEST_F(CliTest, TextReportNamesTheTask) {
   const Outcome r = run({"run", "--assets", kAssets, "--task", "knob", "--seconds", "0.2"});
   EXPECT_EQ(r.status, 0);

@@ -24,6 +24,7 @@ struct OptimizeOptions {
   std::string assets;
   std::string save;
   bool json = false;
+  int chain = 1;
   GoalOptions goal;
 };
 
@@ -49,10 +50,21 @@ int optimize(const OptimizeOptions& o) {
 
   const auto start = std::chrono::steady_clock::now();
   RolloutPool pool(assets, threads);
-  const SimSnapshot start_state = pool.simulation().initial_snapshot();
-  const CycleOptimum best =
-      optimize_cycle(pool, setup.basis, assets.hand, start_state, goal, setup.initial_action,
-                     setup.optimizer, setup.rollout, o.seed);
+  SimSnapshot start_state = pool.simulation().initial_snapshot();
+  CycleOptimum best = optimize_cycle(pool, setup.basis, assets.hand, start_state, goal,
+                                     setup.initial_action, setup.optimizer, setup.rollout, o.seed);
+  // --chain: greedy finger gaiting (V = 0), each cycle optimised from where the last ended.
+  nlohmann::json chain = nlohmann::json::array();
+  for (int c = 1; c < o.chain && !best.rollout.dropped && !best.rollout.holding; ++c) {
+    chain.push_back(progress_json(*assets.task, best.rollout, goal));
+    Simulation& sim = pool.simulation();
+    run_cycle(sim, start_state, goal, decode_action(setup.basis, assets.hand, best.action),
+              setup.rollout);
+    start_state = sim.save();
+    best = optimize_cycle(pool, setup.basis, assets.hand, start_state, goal, best.action,
+                          setup.optimizer, setup.rollout, o.seed + c);
+  }
+  if (o.chain > 1) chain.push_back(progress_json(*assets.task, best.rollout, goal));
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -65,7 +77,7 @@ int optimize(const OptimizeOptions& o) {
                       {"seconds", best.rollout.phase_time[p]},
                       {"ended_by", reason_name(best.rollout.phase_end[p])}});
   }
-  const nlohmann::json out = {
+  nlohmann::json out = {
       {"task", assets.task->name()},
       {"goal", to_json(goal, knob)},
       {"objective", best.rollout.objective},
@@ -84,6 +96,7 @@ int optimize(const OptimizeOptions& o) {
       {"seed", o.seed},
       {"wall_seconds", wall},
   };
+  if (o.chain > 1) out["chain"] = chain;
   if (!o.save.empty()) {
     ActionFile file;
     file.task = assets.task->name();
@@ -129,6 +142,9 @@ void add_optimize_command(CLI::App& app, std::function<int()>& action) {
   cmd->add_option("--assets", opts->assets, "Assets folder; default: the shipped one");
   cmd->add_option("--save", opts->save, "Write the best cycle to this action file");
   cmd->add_flag("--json", opts->json, "Print one JSON object");
+  cmd->add_option("--chain", opts->chain,
+                  "Optimise this many cycles in a row, each from where the last ended (greedy)")
+      ->check(CLI::PositiveNumber);
   opts->goal.add_to(*cmd);
   cmd->callback([opts, &action] { action = [opts] { return optimize(*opts); }; });
 }
