@@ -7,22 +7,16 @@ namespace fg {
 
 namespace {
 
-// Keeps the hand where it is for the hold check and reports whether the goal is still held.
-bool hold_check(Simulation& sim, const Task& task, const Goal& goal,
-                const RolloutSettings& settings, double tolerance, RolloutResult& r) {
-  const int steps = static_cast<int>(std::lround(settings.hold_check_seconds / sim.dt()));
-  for (int i = 0; i < steps; ++i) {
-    if (sim.step() == StepStatus::kResetAfterNaN) {
-      r.dropped = true;
-      return false;
-    }
-    ++r.steps;
-    if (task.dropped(sim.object_state())) {
-      r.dropped = true;
-      return false;
-    }
+// Steps `seconds` more with the hand's targets unchanged, counting the steps; false when the
+// object leaves the hand (a blown-up state counts as leaving).
+bool stays_in_hand(Simulation& sim, const Task& task, double seconds, int& steps) {
+  const int n = static_cast<int>(std::lround(seconds / sim.dt()));
+  for (int i = 0; i < n; ++i) {
+    if (sim.step() == StepStatus::kResetAfterNaN) return false;
+    ++steps;
+    if (task.dropped(sim.object_state())) return false;
   }
-  return task.error(sim.object_state(), goal) <= tolerance;
+  return true;
 }
 
 }  // namespace
@@ -103,7 +97,8 @@ RolloutResult run_cycle(Simulation& sim, const SimSnapshot& start, const Goal& g
     if (state.holding) {
       // The controller holds in release (it leaves actuate for release on reaching the goal).
       sim.set_targets(poses.pose[static_cast<int>(state.phase)]);
-      r.holding = hold_check(sim, task, goal, settings, cp.goal_tolerance, r);
+      r.dropped = !stays_in_hand(sim, task, settings.hold_check_seconds, r.steps);
+      r.holding = !r.dropped && task.error(sim.object_state(), goal) <= cp.goal_tolerance;
       break;
     }
     if (e.transitioned) {
@@ -131,9 +126,8 @@ RolloutResult run_cycle(Simulation& sim, const SimSnapshot& start, const Goal& g
     // A release can fling the ball, which leaves the hand only after the cycle ended: look
     // ahead with the hand still and count that as a drop, then rewind to the cycle's end.
     const SimSnapshot end = sim.save();
-    RolloutResult lookahead;
-    hold_check(sim, task, goal, settings, cp.goal_tolerance, lookahead);
-    r.dropped = lookahead.dropped;
+    int lookahead_steps = 0;
+    r.dropped = !stays_in_hand(sim, task, settings.hold_check_seconds, lookahead_steps);
     sim.restore(end);
   }
   if (!actuation_done) {
