@@ -48,8 +48,8 @@ StepStatus Episode::step() {
     stats_.drop_time = sim_.time();
   }
   if (source_) {
-    const ControllerInputs in{quality, sim_.joint_velocities().norm(), task_.error(object, goal_),
-                              sim_.dt()};
+    const ControllerInputs in{quality, sim_.joint_velocities().norm(),
+                              task_.goal_ratio(object, goal_), sim_.dt()};
     const ControllerEvent e = update_controller(params_, in, controller_);
     if (e.cycle_completed) {
       begin_cycle();

@@ -45,7 +45,8 @@ ControllerParams load_controller_params(const TaskConfig& task) {
   p.joint_speed_threshold = c.at("joint_speed_threshold").positive();
   p.max_phase_time = c.at("max_phase_time").number_in(0.017, 10);
   p.min_phase_time = c.at("min_phase_time").number_in(0, p.max_phase_time);
-  p.goal_tolerance = c.at("goal_tolerance").positive();
+  // Optional: the knob's shipped file predates it and its policy is hashed with the file.
+  if (c.raw().contains("resume_ratio")) p.resume_ratio = c.at("resume_ratio").number_in(1, 100);
   return p;
 }
 
@@ -73,15 +74,15 @@ ControllerEvent update_controller(const ControllerParams& params, const Controll
 
   // At the goal the hand holds in release (paper §3.1 allows actuate or release): holding in
   // actuate keeps pushing and drags the object off the goal. It resumes with a new approach
-  // when the goal moves away (twice the tolerance, so noise at the boundary does not toggle it).
+  // when the goal moves away (beyond resume_ratio, so noise at the boundary does not toggle it).
   if (s.holding) {
-    if (in.task_error > 2 * params.goal_tolerance) {
+    if (in.goal_ratio > params.resume_ratio) {
       s.holding = false;
       enter(s, Phase::kApproach, TransitionReason::kGoalMoved, e);
     }
     return e;
   }
-  if (s.phase != Phase::kApproach && in.task_error <= params.goal_tolerance) {
+  if (s.phase != Phase::kApproach && in.goal_ratio <= 1) {
     s.holding = true;
     if (s.phase == Phase::kActuate) {
       enter(s, Phase::kRelease, TransitionReason::kGoalReached, e);

@@ -5,8 +5,8 @@
 //   actuate  -> release  when grasp quality drops below the floor;
 //   release  -> approach when the joints have (almost) stopped — a new cycle;
 //   any phase ends when joint speed is small or after max_phase_time.
-// When the task error is within tolerance during actuate or release the hand holds in release
-// until the goal moves away, then starts a new cycle.
+// When the object is within the task's goal tolerance during actuate or release the hand holds
+// in release until the goal moves away, then starts a new cycle.
 
 #include <array>
 #include <string>
@@ -51,8 +51,9 @@ struct ControllerParams {
   double min_phase_time = 0.1;
   /// T: a phase never lasts longer (s).
   double max_phase_time = 0.6;
-  /// Task error below which the hand holds (task error units).
-  double goal_tolerance = 0.05;
+  /// A held goal is given up (a new cycle starts) beyond this goal ratio, so noise at the
+  /// tolerance boundary does not toggle the hold.
+  double resume_ratio = 2.0;
 };
 
 /// Reads the "controller" section of a task file (Qbar comes from "grasp.quality_target").
@@ -72,7 +73,8 @@ struct ControllerState {
 struct ControllerInputs {
   double grasp_quality = 0;
   double joint_speed = 0;
-  double task_error = 0;
+  /// Task::goal_ratio: <= 1 at the goal.
+  double goal_ratio = 0;
   double dt = 0;
 };
 

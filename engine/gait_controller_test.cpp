@@ -13,7 +13,7 @@ ControllerParams params() {
   p.joint_speed_threshold = 0.3;
   p.min_phase_time = 0.1;
   p.max_phase_time = 0.6;
-  p.goal_tolerance = 0.05;
+  p.resume_ratio = 2.0;
   return p;
 }
 
@@ -30,7 +30,7 @@ int run_until_transition(const ControllerParams& p, ControllerInputs in, Control
 
 TEST(GaitController, ApproachEndsWhenQualityReached) {
   ControllerState s;
-  const ControllerInputs in{0.35, 5.0, 1.0, kDt};
+  const ControllerInputs in{0.35, 5.0, 20.0, kDt};
   EXPECT_EQ(run_until_transition(params(), in, s), 1);
   EXPECT_EQ(s.phase, Phase::kActuate);
   EXPECT_EQ(s.last_reason, TransitionReason::kQualityReached);
@@ -41,7 +41,7 @@ TEST(GaitController, ActuateEndsWhenQualityLost) {
   ControllerState s;
   s.phase = Phase::kActuate;
   // Quality stays above the floor (still moving) for 10 steps, then collapses.
-  ControllerInputs in{0.5, 5.0, 1.0, kDt};
+  ControllerInputs in{0.5, 5.0, 20.0, kDt};
   for (int i = 0; i < 10; ++i) EXPECT_FALSE(update_controller(params(), in, s).transitioned);
   in.grasp_quality = 0.05;
   EXPECT_TRUE(update_controller(params(), in, s).transitioned);
@@ -52,7 +52,7 @@ TEST(GaitController, ActuateEndsWhenQualityLost) {
 TEST(GaitController, SmallJointSpeedEndsAPhaseOnlyAfterMinPhaseTime) {
   ControllerState s;
   s.phase = Phase::kRelease;
-  const ControllerInputs still{0.0, 0.01, 1.0, kDt};
+  const ControllerInputs still{0.0, 0.01, 20.0, kDt};
   const int steps = run_until_transition(params(), still, s);
   // The first step at or past 0.1 s: ceil(0.1 / 0.017) = 6.
   EXPECT_EQ(steps, 6);
@@ -66,7 +66,7 @@ TEST(GaitController, EveryPhaseTimesOut) {
     ControllerState s;
     s.phase = start;
     // Moving fast, quality between floor and target: only the time-out can end the phase.
-    const ControllerInputs busy{0.2, 5.0, 1.0, kDt};
+    const ControllerInputs busy{0.2, 5.0, 20.0, kDt};
     const int steps = run_until_transition(params(), busy, s);
     EXPECT_EQ(steps, 36) << phase_name(start);  // first step with t >= 0.6 s: ceil(0.6/0.017)
     EXPECT_EQ(s.last_reason, TransitionReason::kTimeout);
@@ -77,11 +77,11 @@ TEST(GaitController, EveryPhaseTimesOut) {
 TEST(GaitController, ReleaseToApproachCountsACycle) {
   ControllerState s;
   const ControllerParams p = params();
-  EXPECT_TRUE(update_controller(p, {0.4, 5.0, 1.0, kDt}, s).transitioned);  // -> actuate
-  EXPECT_TRUE(update_controller(p, {0.0, 5.0, 1.0, kDt}, s).transitioned);  // -> release
+  EXPECT_TRUE(update_controller(p, {0.4, 5.0, 20.0, kDt}, s).transitioned);  // -> actuate
+  EXPECT_TRUE(update_controller(p, {0.0, 5.0, 20.0, kDt}, s).transitioned);  // -> release
   ControllerEvent e;
   for (int i = 0; i < 100 && !e.transitioned; ++i)
-    e = update_controller(p, {0.0, 0.0, 1.0, kDt}, s);
+    e = update_controller(p, {0.0, 0.0, 20.0, kDt}, s);
   EXPECT_TRUE(e.cycle_completed);
   EXPECT_EQ(s.cycles, 1);
   EXPECT_EQ(s.phase, Phase::kApproach);
@@ -92,16 +92,16 @@ TEST(GaitController, HoldsInReleaseAtTheGoalUntilItMoves) {
   s.phase = Phase::kActuate;
   const ControllerParams p = params();
   // At the goal during actuation: lets go (release) and holds there.
-  EXPECT_TRUE(update_controller(p, {0.5, 5.0, 0.01, kDt}, s).transitioned);
+  EXPECT_TRUE(update_controller(p, {0.5, 5.0, 0.2, kDt}, s).transitioned);
   EXPECT_TRUE(s.holding);
   EXPECT_EQ(s.phase, Phase::kRelease);
   EXPECT_EQ(s.last_reason, TransitionReason::kGoalReached);
-  // No amount of time, stillness or lost quality moves it while within twice the tolerance.
+  // No amount of time, stillness or lost quality moves it while within resume_ratio (2).
   for (int i = 0; i < 200; ++i)
-    EXPECT_FALSE(update_controller(p, {0.0, 0.0, 0.09, kDt}, s).transitioned);
+    EXPECT_FALSE(update_controller(p, {0.0, 0.0, 1.8, kDt}, s).transitioned);
   EXPECT_EQ(s.phase, Phase::kRelease);
-  // The goal moves beyond twice the tolerance: a new cycle starts with an approach.
-  const ControllerEvent e = update_controller(p, {0.0, 0.0, 0.5, kDt}, s);
+  // The goal moves beyond resume_ratio: a new cycle starts with an approach.
+  const ControllerEvent e = update_controller(p, {0.0, 0.0, 10.0, kDt}, s);
   EXPECT_TRUE(e.transitioned);
   EXPECT_TRUE(e.cycle_completed);
   EXPECT_FALSE(s.holding);
@@ -112,7 +112,7 @@ TEST(GaitController, HoldsInReleaseAtTheGoalUntilItMoves) {
 TEST(GaitController, ReachingTheGoalDuringReleaseHoldsThere) {
   ControllerState s;
   s.phase = Phase::kRelease;
-  EXPECT_TRUE(update_controller(params(), {0.0, 5.0, 0.02, kDt}, s).transitioned);
+  EXPECT_TRUE(update_controller(params(), {0.0, 5.0, 0.4, kDt}, s).transitioned);
   EXPECT_TRUE(s.holding);
   EXPECT_EQ(s.phase, Phase::kRelease);
 }

@@ -1,5 +1,6 @@
 #include "engine/task.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -23,6 +24,10 @@ double KnobTask::error(const ObjectState& s, const Goal& g) const {
 double KnobTask::rotation_error(const ObjectState& s, const Goal& g) const { return error(s, g); }
 
 double KnobTask::position_error(const ObjectState&, const Goal&) const { return 0; }
+
+double KnobTask::goal_ratio(const ObjectState& s, const Goal& g) const {
+  return error(s, g) / config().goal_tolerance_rotation;
+}
 
 bool KnobTask::dropped(const ObjectState&) const { return false; }
 
@@ -69,6 +74,13 @@ double BallTask::rotation_error(const ObjectState& s, const Goal& g) const {
 
 double BallTask::position_error(const ObjectState& s, const Goal& g) const {
   return (s.position - g.offset).norm();
+}
+
+// Both parts must be within tolerance, as in the success test, so neither can be traded for the
+// other the way the weighted error trades them.
+double BallTask::goal_ratio(const ObjectState& s, const Goal& g) const {
+  return std::max(rotation_error(s, g) / config().goal_tolerance_rotation,
+                  position_error(s, g) / config().goal_tolerance_position);
 }
 
 bool BallTask::dropped(const ObjectState& s) const {

@@ -52,6 +52,8 @@ class Task {
   virtual double rotation_error(const ObjectState& s, const Goal& g) const = 0;
   /// Position error part (m); knob: 0.
   virtual double position_error(const ObjectState& s, const Goal& g) const = 0;
+  /// Distance to the goal in units of the controller's goal tolerance: <= 1 means reached.
+  virtual double goal_ratio(const ObjectState& s, const Goal& g) const = 0;
   /// True when the object has left the hand (ball only).
   virtual bool dropped(const ObjectState& s) const = 0;
   /// A goal drawn uniformly from the task's goal range.
@@ -74,6 +76,7 @@ class KnobTask : public Task {
   double error(const ObjectState& s, const Goal& g) const override;
   double rotation_error(const ObjectState& s, const Goal& g) const override;
   double position_error(const ObjectState& s, const Goal& g) const override;
+  double goal_ratio(const ObjectState& s, const Goal& g) const override;
   bool dropped(const ObjectState& s) const override;
   Goal sample_goal(std::mt19937_64& rng) const override;
   void check_goal(const Goal& g) const override;
@@ -88,6 +91,7 @@ class BallTask : public Task {
   double error(const ObjectState& s, const Goal& g) const override;
   double rotation_error(const ObjectState& s, const Goal& g) const override;
   double position_error(const ObjectState& s, const Goal& g) const override;
+  double goal_ratio(const ObjectState& s, const Goal& g) const override;
   bool dropped(const ObjectState& s) const override;
   Goal sample_goal(std::mt19937_64& rng) const override;
   void check_goal(const Goal& g) const override;

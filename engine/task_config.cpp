@@ -49,6 +49,7 @@ TaskConfig load_task_config(const std::string& file) {
     if (!(c.goal_angle_min < c.goal_angle_max))
       goal.at("angle_max").fail("expected angle_max > angle_min");
     c.goal_angle_default = goal.at("angle_default").number_in(c.goal_angle_min, c.goal_angle_max);
+    c.goal_tolerance_rotation = root.at("controller").at("goal_tolerance").number_in(1e-6, M_PI);
   } else if (shape == "free_sphere") {
     c.object_kind = ObjectKind::kFreeSphere;
     c.drop_distance = object.at("drop_distance").number_in(0.005, 1);
@@ -64,6 +65,9 @@ TaskConfig load_task_config(const std::string& file) {
       goal.at("default_quat").fail("expected a non-zero quaternion w, x, y, z");
     c.goal_default_rotation = rotation.normalized();
     c.goal_default_offset = goal.at("default_pos").vector3();
+    const JsonReader controller = root.at("controller");
+    c.goal_tolerance_rotation = controller.at("goal_tolerance_rotation").number_in(1e-6, M_PI);
+    c.goal_tolerance_position = controller.at("goal_tolerance_position").number_in(1e-6, 0.1);
   } else {
     object.at("shape").fail("expected \"hinged_cylinder\" or \"free_sphere\", got \"" + shape +
                             "\"");

@@ -53,6 +53,11 @@ struct TaskConfig {
   Eigen::Vector3d goal_default_offset = Eigen::Vector3d::Zero();
   /// Ball: metres to task-error units, so 1 cm weighs like a comparable angle (paper §4.3).
   double position_scale = 10.0;
+  /// The controller holds when the object is this close to the goal ("controller" section):
+  /// knob `goal_tolerance` (rad); ball `goal_tolerance_rotation` (rad) and
+  /// `goal_tolerance_position` (m), both at once.
+  double goal_tolerance_rotation = 0.05;
+  double goal_tolerance_position = 0.0;
 
   /// Desired grasp quality Qbar (paper §3.1, §4.2).
   double quality_target = 0.5;

@@ -69,6 +69,15 @@ TEST(KnobTask, ErrorIsTheAngleDifference) {
   EXPECT_FALSE(t.dropped(s));
 }
 
+TEST(KnobTask, GoalRatioIsTheErrorOverTheTolerance) {
+  const KnobTask t = knob();
+  ObjectState s;
+  s.angle = 0.3;
+  Goal g;
+  g.angle = 0.3 + 2 * t.config().goal_tolerance_rotation;
+  EXPECT_NEAR(t.goal_ratio(s, g), 2.0, 1e-12);
+}
+
 TEST(KnobTask, GoalRange) {
   const KnobTask t = knob();
   EXPECT_EQ(t.name(), "knob");
@@ -116,6 +125,23 @@ TEST(BallTask, ErrorWeighsPositionAndRotation) {
   EXPECT_NEAR(t.rotation_error(s, g), 0.3, 1e-12);
   EXPECT_NEAR(t.error(s, g), t.config().position_scale * 0.005 + 0.3, 1e-12);
   EXPECT_DOUBLE_EQ(t.config().position_scale, 40.0);
+}
+
+// The hold test needs both parts within tolerance: a small rotation error does not buy a large
+// position error, unlike in the weighted error.
+TEST(BallTask, GoalRatioIsTheWorsePartOverItsTolerance) {
+  const BallTask t = ball();
+  const double rot = t.config().goal_tolerance_rotation, pos = t.config().goal_tolerance_position;
+  ObjectState s;
+  Goal g;
+  s.orientation = about(0.5 * rot, Eigen::Vector3d::UnitY());
+  s.position = Eigen::Vector3d(0, 0, 0.9 * pos);
+  EXPECT_NEAR(t.goal_ratio(s, g), 0.9, 1e-9);
+  s.position = Eigen::Vector3d(0, 0, 0.1 * pos);
+  EXPECT_NEAR(t.goal_ratio(s, g), 0.5, 1e-9);
+  s.orientation = Eigen::Quaterniond::Identity();
+  s.position = Eigen::Vector3d(1.5 * pos, 0, 0);
+  EXPECT_NEAR(t.goal_ratio(s, g), 1.5, 1e-9);
 }
 
 TEST(BallTask, DroppedBeyondTheDropDistance) {
@@ -229,6 +255,16 @@ TEST(TaskConfig, BadFieldsNameFileAndField) {
   } catch (const AssetError& e) {
     EXPECT_EQ(std::string(e.what()),
               ball_file + ": object.rolling_resistance: expected a number in [0, 0.05], got 0.5");
+  }
+  ball = JsonReader::parse_file(kAssets + "/tasks/ball.json");
+  ball["controller"].erase("goal_tolerance_position");
+  std::ofstream(ball_file) << ball.dump();
+  try {
+    load_task_config(ball_file);
+    ADD_FAILURE() << "a ball task without a position tolerance loaded";
+  } catch (const AssetError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              ball_file + ": controller.goal_tolerance_position: missing required field");
   }
   std::filesystem::remove_all(dir);
 }

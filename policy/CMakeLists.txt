@@ -7,6 +7,7 @@ add_library(fg_policy
   knn_policy.cpp
   learning_setup.cpp
   objective.cpp
+  online_refinement.cpp
   policy_controller.cpp
   policy_file.cpp
   policy_state.cpp

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <fstream>
+#include <memory>
 #include <thread>
 
 #include "engine/asset_error.h"
@@ -31,10 +32,10 @@ bool within_tolerance(const Task& task, const EvalParams& p, const ObjectState& 
 
 namespace {
 
-GoalResult run_goal(const Assets& assets, const PolicyFile& policy, const Goal& goal,
+GoalResult run_goal(const Assets& assets, const ActionSource& source, const Goal& goal,
                     const EvalParams& p) {
   Episode episode(assets, goal);
-  episode.set_action_source(policy_action_source(policy, assets.hand));
+  episode.set_action_source(source);
   const Task& task = *assets.task;
   GoalResult r;
   r.goal = goal;
@@ -69,12 +70,27 @@ double percentile(std::vector<double> v, double q) {
 
 std::vector<GoalResult> evaluate_goals(const Assets& assets, const PolicyFile& policy,
                                        const std::vector<Goal>& goals, const EvalParams& params,
-                                       int threads) {
+                                       int threads, const RefineParams& refine) {
   std::vector<GoalResult> results(goals.size());
+  if (refining(refine)) {
+    const LearningSetup setup = make_learning_setup(assets);
+    RolloutPool pool(assets, threads);
+    for (size_t i = 0; i < goals.size(); ++i) {
+      // Each goal's searches are seeded by its index, so a goal's result does not depend on
+      // which goals ran before it.
+      RefineParams goal_refine = refine;
+      goal_refine.seed = refine.seed + i;
+      const ActionSource source =
+          refined_action_source(policy, setup, assets.hand, pool, goal_refine);
+      results[i] = run_goal(assets, source, goals[i], params);
+    }
+    return results;
+  }
+  const ActionSource source = policy_action_source(policy, assets.hand);
   std::atomic<size_t> next{0};
   auto work = [&] {
     for (size_t i; (i = next++) < goals.size();)
-      results[i] = run_goal(assets, policy, goals[i], params);
+      results[i] = run_goal(assets, source, goals[i], params);
   };
   std::vector<std::thread> pool;
   for (int t = 1; t < threads; ++t) pool.emplace_back(work);
@@ -84,11 +100,20 @@ std::vector<GoalResult> evaluate_goals(const Assets& assets, const PolicyFile& p
 }
 
 std::vector<GoalResult> evaluate_sequential(const Assets& assets, const PolicyFile& policy,
-                                            const std::vector<Goal>& goals, const EvalParams& p) {
+                                            const std::vector<Goal>& goals, const EvalParams& p,
+                                            int threads, const RefineParams& refine) {
   std::vector<GoalResult> results;
   if (goals.empty()) return results;
   Episode episode(assets, goals[0]);
-  episode.set_action_source(policy_action_source(policy, assets.hand));
+  std::unique_ptr<LearningSetup> setup;
+  std::unique_ptr<RolloutPool> pool;
+  if (refining(refine)) {
+    setup = std::make_unique<LearningSetup>(make_learning_setup(assets));
+    pool = std::make_unique<RolloutPool>(assets, threads);
+    episode.set_action_source(refined_action_source(policy, *setup, assets.hand, *pool, refine));
+  } else {
+    episode.set_action_source(policy_action_source(policy, assets.hand));
+  }
   const Task& task = *assets.task;
   const double dt = episode.sim().dt();
   for (const Goal& goal : goals) {

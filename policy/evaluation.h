@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "engine/assets.h"
+#include "policy/online_refinement.h"
 #include "policy/policy_file.h"
 
 namespace fg {
@@ -50,16 +51,18 @@ struct EvalSummary {
 bool within_tolerance(const Task& task, const EvalParams& p, const ObjectState& s, const Goal& g);
 
 /// Runs one fresh episode per goal, `threads` at a time; results in goal order and the same
-/// for any thread count.
+/// for any thread count. With refinement on, goals run one at a time and the threads run each
+/// cycle's search.
 std::vector<GoalResult> evaluate_goals(const Assets& assets, const PolicyFile& policy,
                                        const std::vector<Goal>& goals, const EvalParams& params,
-                                       int threads);
+                                       int threads, const RefineParams& refine = {});
 
 /// Runs the goals one after another in one episode, moving to the next after `hold_seconds`
 /// inside the tolerance; a goal not reached in `seconds` ends the run.
 std::vector<GoalResult> evaluate_sequential(const Assets& assets, const PolicyFile& policy,
                                             const std::vector<Goal>& goals,
-                                            const EvalParams& params);
+                                            const EvalParams& params, int threads = 1,
+                                            const RefineParams& refine = {});
 
 /// Success rate, time-to-goal percentiles over successes, mean cycles and drops.
 EvalSummary summarize(const std::vector<GoalResult>& results);

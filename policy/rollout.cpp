@@ -92,13 +92,13 @@ RolloutResult run_cycle(Simulation& sim, const SimSnapshot& start, const Goal& g
       r.dropped = true;
       break;
     }
-    ControllerInputs in{q, sim.joint_velocities().norm(), error, dt};
+    ControllerInputs in{q, sim.joint_velocities().norm(), task.goal_ratio(object, goal), dt};
     const ControllerEvent e = update_controller(cp, in, state);
     if (state.holding) {
       // The controller holds in release (it leaves actuate for release on reaching the goal).
       sim.set_targets(poses.pose[static_cast<int>(state.phase)]);
       r.dropped = !stays_in_hand(sim, task, settings.hold_check_seconds, r.steps);
-      r.holding = !r.dropped && task.error(sim.object_state(), goal) <= cp.goal_tolerance;
+      r.holding = !r.dropped && task.goal_ratio(sim.object_state(), goal) <= 1;
       break;
     }
     if (e.transitioned) {

@@ -33,7 +33,7 @@ TEST(Rollout, HoldIsCheckedAfterTheGoalIsReached) {
   const RolloutResult still = run_cycle(f.sim, start, at_start, f.poses, f.setup.rollout);
   EXPECT_TRUE(still.holding);
   EXPECT_GE(still.steps, std::lround(f.setup.rollout.hold_check_seconds / f.sim.dt()));
-  EXPECT_LE(still.error_after, f.setup.rollout.controller.goal_tolerance);
+  EXPECT_LE(f.sim.task().goal_ratio(still.object_after, at_start), 1.0);
 
   SimSnapshot spinning = start;
   spinning.bodies[kNumSegments].angular_velocity = {0.0, 0.0, 30.0};

@@ -106,4 +106,20 @@ TEST(EvalCli, RunWithThePolicyTurnsTheKnobToItsGoal) {
   EXPECT_GE(j["cycles"].get<int>(), 1);
 }
 
+// --refine searches around the policy's action each cycle; the summary says with what budget,
+// and a refined run is the same for any thread count.
+TEST(EvalCli, RefinedEvalReportsItsBudgetAndIsThreadIndependent) {
+  const std::string args =
+      "eval --task knob --goals 2 --seed 3 --refine 1 --refine-lambda 6 --json";
+  const Outcome one = run(args + " --threads 1"), two = run(args + " --threads 2");
+  ASSERT_EQ(one.status, 0) << one.out;
+  ASSERT_EQ(two.status, 0) << two.out;
+  const auto a = nlohmann::json::parse(one.out), b = nlohmann::json::parse(two.out);
+  EXPECT_EQ(a["summary"]["refine"]["generations"].get<int>(), 1);
+  EXPECT_EQ(a["summary"]["refine"]["lambda"].get<int>(), 6);
+  EXPECT_EQ(a["goals"], b["goals"]);
+  EXPECT_NE(run("eval --task knob --goals 2 --refine -1").status, 0);
+  EXPECT_NE(run("run --task knob --refine 2").status, 0);  // nothing to refine without a policy
+}
+
 }  // namespace

@@ -26,6 +26,7 @@ struct EvalOptions {
   int threads = 0;
   bool json = false;
   std::string assets;
+  RefineParams refine;
 };
 
 int evaluate(const EvalOptions& o) {
@@ -43,8 +44,8 @@ int evaluate(const EvalOptions& o) {
   const int threads = resolve_threads(o.threads);
   const auto start = std::chrono::steady_clock::now();
   const std::vector<GoalResult> results =
-      o.sequential ? evaluate_sequential(assets, policy, goals, params)
-                   : evaluate_goals(assets, policy, goals, params, threads);
+      o.sequential ? evaluate_sequential(assets, policy, goals, params, threads, o.refine)
+                   : evaluate_goals(assets, policy, goals, params, threads, o.refine);
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const EvalSummary s = summarize(results);
@@ -71,6 +72,12 @@ int evaluate(const EvalOptions& o) {
                             {"wall_seconds", wall},
                             {"episodes_per_second", results.size() / std::max(wall, 1e-9)}};
   if (o.sequential) summary["consecutive_successes"] = s.consecutive_successes;
+  if (refining(o.refine)) {
+    summary["refine"] = {{"generations", o.refine.generations},
+                         {"lambda", o.refine.lambda},
+                         {"sigma", o.refine.sigma},
+                         {"seed", o.refine.seed}};
+  }
   if (o.json) {
     std::cout << nlohmann::json{{"task", assets.task->name()},
                                 {"goals", per_goal},
@@ -108,6 +115,7 @@ void add_eval_command(CLI::App& app, std::function<int()>& action) {
   cmd->add_option("--threads", opts->threads, "Episodes in parallel (default: all cores)")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--json", opts->json, "Print one JSON object");
+  add_refine_options(*cmd, opts->refine);
   cmd->add_option("--assets", opts->assets, "Assets folder; default: the shipped one");
   cmd->callback([opts, &action, goals, file] {
     if (goals->count() == 0 && file->count() == 0)

@@ -29,6 +29,7 @@ struct RunOptions {
   std::string policy;
   bool use_policy = false;
   int cycles = 0;
+  RefineParams refine;
   std::string trace;
   GoalOptions goal;
 };
@@ -78,9 +79,18 @@ int run(const RunOptions& o) {
   }
   Episode episode(assets, o.goal.resolve(*assets.task, o.seed));
   std::optional<PolicyFile> policy;
+  std::unique_ptr<LearningSetup> setup;
+  std::unique_ptr<RolloutPool> pool;
   if (o.use_policy) {
     policy = load_policy_option(o.policy, assets);
-    episode.set_action_source(policy_action_source(*policy, assets.hand));
+    if (refining(o.refine)) {
+      setup = std::make_unique<LearningSetup>(make_learning_setup(assets));
+      pool = std::make_unique<RolloutPool>(assets, resolve_threads(0));
+      episode.set_action_source(
+          refined_action_source(*policy, *setup, assets.hand, *pool, o.refine));
+    } else {
+      episode.set_action_source(policy_action_source(*policy, assets.hand));
+    }
   } else if (!o.action.empty()) {
     const ActionFile file = load_action_file(o.action, assets.hand, assets.task->name());
     episode.set_action_source(
@@ -178,12 +188,15 @@ void add_run_command(CLI::App& app, std::function<int()>& action) {
   cmd->add_option("--cycles", opts->cycles,
                   "With --action or --policy: stop after this many completed cycles")
       ->check(CLI::PositiveNumber);
+  add_refine_options(*cmd, opts->refine);
   cmd->add_option("--trace", opts->trace, "Write one CSV row per step to this file");
   opts->goal.add_to(*cmd);
   cmd->add_option("--seed", opts->seed,
                   "With no explicit goal, draw one uniformly from the task's goal range");
   cmd->callback([opts, &action, policy_opt] {
     opts->use_policy = policy_opt->count() > 0;
+    if (refining(opts->refine) && !opts->use_policy)
+      throw CLI::ValidationError("run", "--refine refines a policy: give --policy");
     action = [opts] { return run(*opts); };
   });
 }

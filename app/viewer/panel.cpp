@@ -121,6 +121,7 @@ void phase_section(const Session& s) {
   const Episode& ep = s.episode();
   const ControllerState& c = ep.controller();
   const ControllerParams& params = ep.controller_params();
+  const TaskConfig& task = s.assets().task->config();
   const ImVec4 pc = phase_color(c.phase);
   ImGui::TextColored(pc, "%s", phase_name(c.phase));
   ImGui::SameLine(84);
@@ -143,10 +144,12 @@ void phase_section(const Session& s) {
   ImGui::Text("cycles: %d", c.cycles);
   if (c.holding) {
     ImGui::TextColored(kOkColor, "holding at goal");
-  } else if (s.assets().task->config().object_kind == ObjectKind::kHingedCylinder) {
-    ImGui::TextColored(kDim, "holds within %.1f deg of the goal", params.goal_tolerance * kDeg);
+  } else if (task.object_kind == ObjectKind::kHingedCylinder) {
+    ImGui::TextColored(kDim, "holds within %.1f deg of the goal",
+                       task.goal_tolerance_rotation * kDeg);
   } else {
-    ImGui::TextColored(kDim, "holds when the error is below %.3f", params.goal_tolerance);
+    ImGui::TextColored(kDim, "holds within %.0f deg and %.1f mm of the goal",
+                       task.goal_tolerance_rotation * kDeg, task.goal_tolerance_position * 1e3);
   }
   if (ep.stats().dropped) {
     ImGui::TextColored(kErrorColor, "object dropped at %.2f s (Backspace resets)",

@@ -1,0 +1,40 @@
+#pragma once
+// Online refinement of the learned policy (beyond the paper, which replays the interpolated
+// action as is): at the start of every cycle a short CMA-ES runs from the episode's exact
+// current state, started at the k-NN action Pi(s), scoring each candidate cycle with the same
+// objective as training including the learned V(s') (paper §4.1), and the best action found is
+// executed. Stored actions transfer poorly between neighbouring ball states; this closes that gap
+// at a cost per cycle that the generation budget sets.
+
+#include <cstdint>
+
+#include "engine/assets.h"
+#include "engine/episode.h"
+#include "policy/learning_setup.h"
+#include "policy/policy_file.h"
+#include "policy/rollout_pool.h"
+
+namespace fg {
+
+/// The budget of the per-cycle search; generations = 0 turns refinement off.
+struct RefineParams {
+  int generations = 0;
+  /// Candidates per generation (CMA-ES lambda).
+  int lambda = 24;
+  /// Step size of the search around the policy's action.
+  double sigma = 0.1;
+  /// Seeds the searches; the n-th cycle of a source uses a seed derived from it and n.
+  uint64_t seed = 1;
+};
+
+/// True when refinement is on.
+inline bool refining(const RefineParams& p) { return p.generations > 0; }
+
+/// An action source that refines `policy`'s action for each cycle with rollouts in `pool`
+/// (policy, setup and pool must outlive it). The result depends on the seed and the state,
+/// never on the number of threads.
+ActionSource refined_action_source(const PolicyFile& policy, const LearningSetup& setup,
+                                   const HandModel& hand, RolloutPool& pool,
+                                   const RefineParams& params);
+
+}  // namespace fg
