@@ -26,6 +26,7 @@ LearningSetup make_learning_setup(const Assets& assets) {
     }
   }
   s.initial_action = encode_action(s.basis, initial[0], initial[1], initial[2]);
+  s.cradle.pose.fill(assets.start_pose());
   return s;
 }
 

@@ -16,6 +16,8 @@ struct LearningSetup {
   OptimizerParams optimizer;
   /// The cold-start action: projections of the optimizer's initial poses.
   ActionVector initial_action = ActionVector::Zero();
+  /// The task's start pose in all three phases: a cycle that only cradles the object.
+  GaitPoses cradle;
 };
 
 /// Builds the setup from loaded assets; throws AssetError for a bad section.

@@ -3,8 +3,9 @@
 // action as is): at the start of every cycle a short CMA-ES runs from the episode's exact
 // current state, started at the k-NN action Pi(s), scoring each candidate cycle with the same
 // objective as training including the learned V(s') (paper §4.1), and the best action found is
-// executed. Stored actions transfer poorly between neighbouring ball states; this closes that gap
-// at a cost per cycle that the generation budget sets.
+// executed, unless the policy's action as is or a cycle that only cradles the object in the
+// start pose is predicted to do better. Stored actions transfer poorly between neighbouring ball
+// states; this closes that gap at a cost per cycle that the generation budget sets.
 
 #include <cstdint>
 
@@ -26,6 +27,10 @@ struct RefineParams {
   /// Seeds the searches; the n-th cycle of a source uses a seed derived from it and n.
   uint64_t seed = 1;
 };
+
+/// Reads the task's optional "refine" section ({"generations", "lambda", "sigma"}); a task
+/// without one is not refined. Throws AssetError naming the file and field.
+RefineParams load_refine_params(const TaskConfig& task);
 
 /// True when refinement is on.
 inline bool refining(const RefineParams& p) { return p.generations > 0; }

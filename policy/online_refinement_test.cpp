@@ -5,6 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "engine/asset_error.h"
 #include "policy/policy_controller.h"
 
 namespace fg {
@@ -68,6 +74,30 @@ TEST(OnlineRefinement, SameAnswerForAnyThreadCountAndNewSeedsPerCycle) {
   const GaitPoses a2 = a(f.sim, f.goal), b2 = b(f.sim, f.goal);
   EXPECT_TRUE(same_poses(a2, b2));
   EXPECT_FALSE(same_poses(a1, a2));
+}
+
+// The ball ships with a refine section, the knob (whose dial policy needs none) without one; a
+// bad field is named.
+TEST(OnlineRefinement, TaskFilesSayWhetherAndHowToRefine) {
+  const std::string assets = FG_ASSETS_DIR;
+  EXPECT_FALSE(refining(load_refine_params(load_task_config(assets + "/tasks/knob.json"))));
+  const RefineParams ball = load_refine_params(load_task_config(assets + "/tasks/ball.json"));
+  EXPECT_TRUE(refining(ball));
+  EXPECT_GE(ball.lambda, 4);
+  nlohmann::json doc = JsonReader::parse_file(assets + "/tasks/ball.json");
+  doc["refine"]["lambda"] = 2;
+  const std::string file = (std::filesystem::temp_directory_path() /
+                            ("fg_refine_test_" + std::to_string(getpid()) + ".json"))
+                               .string();
+  std::ofstream(file) << doc.dump();
+  try {
+    load_refine_params(load_task_config(file));
+    ADD_FAILURE() << "lambda 2 loaded";
+  } catch (const AssetError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              file + ": refine.lambda: expected an integer in [4, 10000], got 2");
+  }
+  std::filesystem::remove(file);
 }
 
 }  // namespace

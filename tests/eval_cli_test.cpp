@@ -45,10 +45,10 @@ TEST(EvalCli, ShippedKnobPolicyReachesMostGoals) {
   EXPECT_GT(s["mean_cycles"].get<double>(), 1.0);
 }
 
-// The shipped ball policy is far below the issue's bar (see the README's figures), so this
-// checks that the evaluation's bookkeeping is consistent rather than a success rate.
+// Bookkeeping of a ball evaluation, with the policy's actions replayed as stored (--refine 0, the
+// fast path): results and summary agree, errors and times match the success flags.
 TEST(EvalCli, BallResultsAreConsistent) {
-  const Outcome o = run("eval --task ball --goals 6 --seed 4 --json");
+  const Outcome o = run("eval --task ball --goals 6 --seed 4 --refine 0 --json");
   ASSERT_EQ(o.status, 0) << o.out;
   const auto j = nlohmann::json::parse(o.out);
   ASSERT_EQ(j["goals"].size(), 6u);
@@ -68,6 +68,30 @@ TEST(EvalCli, BallResultsAreConsistent) {
   }
   EXPECT_EQ(j["summary"]["drops"].get<int>(), drops);
   EXPECT_DOUBLE_EQ(j["summary"]["success_rate"].get<double>(), successes / 6.0);
+}
+
+// The shipped ball policy with the task's online refinement rolls the ball to goals 50-78 degrees
+// away in two or more cycles each (three goals from `eval --goals 100 --seed 1`; all three are
+// reached there and here, the bar is lower to catch regressions, not to measure).
+TEST(EvalCli, ShippedBallPolicyRollsTheBallToGoalsOverSeveralCycles) {
+  const fs::path dir = fs::temp_directory_path() / ("fg_ball_goals_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const std::string goals = (dir / "goals.jsonl").string();
+  std::ofstream(goals)
+      << R"({"quat": [0.9061007759874142, 0.34463799301998455, 0.2170565868524521, 0.11442235632133603], "pos": [-0.0016266294128208614, -0.005567326520132075, 0.005793039390129671]})"
+      << "\n"
+      << R"({"quat": [0.82120263667196, 0.3215831524768851, 0.3921949780955534, -0.2615217098496368], "pos": [0.007592358419309018, 0.002783335905666304, 0.003635326398197225]})"
+      << "\n"
+      << R"({"quat": [0.7771312084653084, 0.5140912432218266, 0.14302556420857682, 0.33364796785639883], "pos": [0.004358800757127163, -0.0017951553108841933, -0.004246830851033983]})"
+      << "\n";
+  const Outcome o = run("eval --task ball --goals-file " + goals + " --json");
+  fs::remove_all(dir);
+  ASSERT_EQ(o.status, 0) << o.out;
+  const auto j = nlohmann::json::parse(o.out);
+  EXPECT_TRUE(j["summary"].contains("refine"));  // the task's section turned it on
+  EXPECT_GE(j["summary"]["success_rate"].get<double>(), 0.6);
+  EXPECT_EQ(j["summary"]["drops"].get<int>(), 0);
+  EXPECT_GE(j["summary"]["mean_cycles"].get<double>(), 2.0);
 }
 
 TEST(EvalCli, SequentialGoalsReportConsecutiveSuccesses) {

@@ -26,7 +26,7 @@ struct EvalOptions {
   int threads = 0;
   bool json = false;
   std::string assets;
-  RefineParams refine;
+  RefineOptions refine;
 };
 
 int evaluate(const EvalOptions& o) {
@@ -42,10 +42,11 @@ int evaluate(const EvalOptions& o) {
     for (int i = 0; i < o.goals; ++i) goals.push_back(assets.task->sample_goal(rng));
   }
   const int threads = resolve_threads(o.threads);
+  const RefineParams refine = resolve_refine(o.refine, assets.task->config());
   const auto start = std::chrono::steady_clock::now();
   const std::vector<GoalResult> results =
-      o.sequential ? evaluate_sequential(assets, policy, goals, params, threads, o.refine)
-                   : evaluate_goals(assets, policy, goals, params, threads, o.refine);
+      o.sequential ? evaluate_sequential(assets, policy, goals, params, threads, refine)
+                   : evaluate_goals(assets, policy, goals, params, threads, refine);
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const EvalSummary s = summarize(results);
@@ -72,11 +73,8 @@ int evaluate(const EvalOptions& o) {
                             {"wall_seconds", wall},
                             {"episodes_per_second", results.size() / std::max(wall, 1e-9)}};
   if (o.sequential) summary["consecutive_successes"] = s.consecutive_successes;
-  if (refining(o.refine)) {
-    summary["refine"] = {{"generations", o.refine.generations},
-                         {"lambda", o.refine.lambda},
-                         {"sigma", o.refine.sigma},
-                         {"seed", o.refine.seed}};
+  if (refining(refine)) {
+    summary["refine"] = refine_json(refine);
   }
   if (o.json) {
     std::cout << nlohmann::json{{"task", assets.task->name()},

@@ -19,20 +19,32 @@ PolicyFile load_policy_option(const std::string& path, const Assets& assets) {
   return load_policy_file(file, assets);
 }
 
-void add_refine_options(CLI::App& cmd, RefineParams& params) {
-  cmd.add_option("--refine", params.generations,
+void add_refine_options(CLI::App& cmd, RefineOptions& options) {
+  cmd.add_option("--refine", options.generations,
                  "Refine the policy's action each cycle with this many CMA-ES generations from "
-                 "the exact state (0: replay the policy's action)")
-      ->check(CLI::NonNegativeNumber)
+                 "the exact state (0: replay the policy's action; default: the task's "
+                 "\"refine\" section, none for the knob)")
+      ->check(CLI::NonNegativeNumber);
+  cmd.add_option("--refine-lambda", options.lambda, "Candidates per refining generation")
+      ->check(CLI::Range(4, 10000));
+  cmd.add_option("--refine-sigma", options.sigma, "Step size of the refining search")
+      ->check(CLI::PositiveNumber);
+  cmd.add_option("--refine-seed", options.seed, "Seed of the refining searches")
       ->capture_default_str();
-  cmd.add_option("--refine-lambda", params.lambda, "Candidates per refining generation")
-      ->check(CLI::Range(4, 10000))
-      ->capture_default_str();
-  cmd.add_option("--refine-sigma", params.sigma, "Step size of the refining search")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  cmd.add_option("--refine-seed", params.seed, "Seed of the refining searches")
-      ->capture_default_str();
+}
+
+RefineParams resolve_refine(const RefineOptions& options, const TaskConfig& task) {
+  RefineParams p = load_refine_params(task);
+  if (options.generations) p.generations = *options.generations;
+  if (options.lambda) p.lambda = *options.lambda;
+  if (options.sigma) p.sigma = *options.sigma;
+  p.seed = options.seed;
+  return p;
+}
+
+nlohmann::json refine_json(const RefineParams& p) {
+  return {
+      {"generations", p.generations}, {"lambda", p.lambda}, {"sigma", p.sigma}, {"seed", p.seed}};
 }
 
 }  // namespace fg::cli

@@ -2,7 +2,10 @@
 // The --policy option of run, eval and view: a given file, or the task's shipped policy; and
 // the --refine options of run and eval (online refinement of the policy's actions).
 
+#include <optional>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "policy/online_refinement.h"
 #include "policy/policy_file.h"
@@ -16,7 +19,21 @@ namespace fg::cli {
 /// Loads `path`, or the shipped policy when empty; throws AssetError with a hint to train.
 PolicyFile load_policy_option(const std::string& path, const Assets& assets);
 
-/// Adds --refine, --refine-lambda, --refine-sigma and --refine-seed, writing into `params`.
-void add_refine_options(CLI::App& cmd, RefineParams& params);
+/// What --refine, --refine-lambda, --refine-sigma and --refine-seed gave (unset: the task's).
+struct RefineOptions {
+  std::optional<int> generations;
+  std::optional<int> lambda;
+  std::optional<double> sigma;
+  uint64_t seed = 1;
+};
+
+/// Adds the --refine options to `cmd`, writing into `options`.
+void add_refine_options(CLI::App& cmd, RefineOptions& options);
+
+/// The task's "refine" section with the given options applied over it.
+RefineParams resolve_refine(const RefineOptions& options, const TaskConfig& task);
+
+/// {"generations", "lambda", "sigma", "seed"}: what a JSON report says refinement used.
+nlohmann::json refine_json(const RefineParams& p);
 
 }  // namespace fg::cli

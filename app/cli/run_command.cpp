@@ -29,7 +29,7 @@ struct RunOptions {
   std::string policy;
   bool use_policy = false;
   int cycles = 0;
-  RefineParams refine;
+  RefineOptions refine;
   std::string trace;
   GoalOptions goal;
 };
@@ -81,13 +81,14 @@ int run(const RunOptions& o) {
   std::optional<PolicyFile> policy;
   std::unique_ptr<LearningSetup> setup;
   std::unique_ptr<RolloutPool> pool;
+  RefineParams refine;
   if (o.use_policy) {
     policy = load_policy_option(o.policy, assets);
-    if (refining(o.refine)) {
+    refine = resolve_refine(o.refine, assets.task->config());
+    if (refining(refine)) {
       setup = std::make_unique<LearningSetup>(make_learning_setup(assets));
       pool = std::make_unique<RolloutPool>(assets, resolve_threads(0));
-      episode.set_action_source(
-          refined_action_source(*policy, *setup, assets.hand, *pool, o.refine));
+      episode.set_action_source(refined_action_source(*policy, *setup, assets.hand, *pool, refine));
     } else {
       episode.set_action_source(policy_action_source(*policy, assets.hand));
     }
@@ -119,7 +120,7 @@ int run(const RunOptions& o) {
   nlohmann::json forces = nlohmann::json::object();
   const auto per_finger = sim.finger_forces();
   for (int f = 0; f < kNumFingers; ++f) forces[kFingerNames[f]] = per_finger[f];
-  const nlohmann::json out = {
+  nlohmann::json out = {
       {"task", assets.task->name()},
       {"sim_seconds", sim.time()},
       {"steps", sim.steps()},
@@ -137,6 +138,9 @@ int run(const RunOptions& o) {
        {{"nan_resets", sim.warnings().nan_resets},
         {"solver_messages", sim.warnings().solver_messages}}},
   };
+  if (refining(refine)) {
+    out["refine"] = refine_json(refine);
+  }
   if (o.json) {
     std::cout << out.dump() << "\n";
     return 0;
@@ -195,7 +199,7 @@ void add_run_command(CLI::App& app, std::function<int()>& action) {
                   "With no explicit goal, draw one uniformly from the task's goal range");
   cmd->callback([opts, &action, policy_opt] {
     opts->use_policy = policy_opt->count() > 0;
-    if (refining(opts->refine) && !opts->use_policy)
+    if (opts->refine.generations && !opts->use_policy)
       throw CLI::ValidationError("run", "--refine refines a policy: give --policy");
     action = [opts] { return run(*opts); };
   });

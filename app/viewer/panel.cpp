@@ -282,6 +282,14 @@ void Panel::policy_chooser(Session& session, PanelRequests& req) {
   if (const PolicyFile* p = session.policy()) {
     ImGui::TextColored(kDim, "k-NN policy: %d states, k = %d, asks it every cycle",
                        p->policy.size(), p->policy.k());
+    if (session.can_refine()) {
+      // The search runs at the start of each cycle; the view freezes meanwhile.
+      bool on = session.refine_enabled();
+      if (ImGui::Checkbox("refine online", &on)) req.toggle_refine = true;
+      ImGui::SameLine();
+      const RefineParams& r = session.refine_params();
+      ImGui::TextColored(kDim, "%d x %d rollouts per cycle", r.generations, r.lambda);
+    }
   }
   if (!session.policy_error().empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);

@@ -28,6 +28,8 @@ struct PanelRequests {
   /// fixed cycle).
   bool choose_policy = false;
   std::string policy_file;
+  /// Turn the policy's online refinement on or off.
+  bool toggle_refine = false;
 };
 
 /// Read-only facts the panel shows besides the session.

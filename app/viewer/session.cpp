@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <stdexcept>
+#include <thread>
 
 #include "engine/asset_error.h"
 #include "policy/learning_setup.h"
@@ -33,21 +34,18 @@ std::vector<std::string> list_policies(const std::string& assets_dir) {
   return out;
 }
 
-// The cycle the optimiser starts from (the task's optimizer.initial_poses), decoded like an
-// action: what runs when no policy does.
-GaitPoses fixed_cycle_of(const Assets& assets) {
-  const LearningSetup setup = make_learning_setup(assets);
-  return decode_action(setup.basis, assets.hand, setup.initial_action);
-}
-
 }  // namespace
 
 Session::Session(const std::string& assets_dir, const std::string& task)
     : assets_(load(assets_dir, task)),
       episode_(std::make_unique<Episode>(*assets_, assets_->task->default_goal())),
-      fixed_cycle_(fixed_cycle_of(*assets_)),
+      setup_(make_learning_setup(*assets_)),
+      refine_params_(load_refine_params(assets_->task->config())),
       gizmo_(gizmo_frame(episode_->sim())),
       policy_files_(list_policies(assets_dir)) {
+  // The cycle the optimiser starts from (the task's optimizer.initial_poses), decoded like an
+  // action: what runs when no policy does.
+  fixed_cycle_ = decode_action(setup_.basis, assets_->hand, setup_.initial_action);
   use_fixed_cycle();
   const std::string shipped = shipped_policy_path(*assets_);
   if (fs::exists(shipped)) {
@@ -76,11 +74,26 @@ bool Session::load_policy(const std::string& path) {
 void Session::use_policy(PolicyFile policy, const std::string& path) {
   // The new source goes in before the old file it may point into goes away.
   auto next = std::make_unique<PolicyFile>(std::move(policy));
-  episode_->set_action_source(policy_action_source(*next, assets_->hand));
+  episode_->set_action_source(source_for(*next));
   policy_ = std::move(next);
   policy_path_ = path;
   driver_label_ = fs::path(path).filename().string();
   policy_error_.clear();
+}
+
+ActionSource Session::source_for(const PolicyFile& policy) {
+  if (!refine_enabled()) return policy_action_source(policy, assets_->hand);
+  if (!pool_) {
+    pool_ = std::make_unique<RolloutPool>(
+        *assets_, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  }
+  return refined_action_source(policy, setup_, assets_->hand, *pool_, refine_params_);
+}
+
+void Session::set_refine_enabled(bool on) {
+  if (on == refine_enabled_) return;
+  refine_enabled_ = on;
+  if (policy_) episode_->set_action_source(source_for(*policy_));
 }
 
 void Session::use_fixed_cycle() {

@@ -12,7 +12,10 @@
 #include "app/viewer/goal_gizmo.h"
 #include "engine/assets.h"
 #include "engine/episode.h"
+#include "policy/learning_setup.h"
+#include "policy/online_refinement.h"
 #include "policy/policy_file.h"
+#include "policy/rollout_pool.h"
 
 namespace fg::viewer {
 
@@ -56,6 +59,15 @@ class Session {
   /// policy_error()).
   void use_fixed_cycle();
 
+  /// True when the task's "refine" section asks for online refinement of policy actions.
+  bool can_refine() const { return refining(refine_params_); }
+  /// Whether a policy's actions are refined online (on by default where the task asks for it;
+  /// each cycle then starts with a search that blocks the caller for a moment).
+  bool refine_enabled() const { return can_refine() && refine_enabled_; }
+  /// The task's refinement budget.
+  const RefineParams& refine_params() const { return refine_params_; }
+  /// Turns online refinement on or off; a running policy starts a new cycle with it.
+  void set_refine_enabled(bool on);
   /// True while a policy (not the fixed cycle) drives the hand.
   bool has_policy() const { return policy_ != nullptr; }
   /// The running policy, or nullptr.
@@ -92,6 +104,11 @@ class Session {
   std::unique_ptr<Episode> episode_;
   GaitPoses fixed_cycle_;
   std::unique_ptr<PolicyFile> policy_;
+  // Online refinement: the pool is built the first time a refined policy runs.
+  LearningSetup setup_;
+  RefineParams refine_params_;
+  bool refine_enabled_ = true;
+  std::unique_ptr<RolloutPool> pool_;
   std::string policy_path_;
   std::string driver_label_ = kFixedCycleLabel;
   std::string policy_error_;
@@ -99,6 +116,9 @@ class Session {
   std::deque<Sample> history_;
   std::vector<std::string> policy_files_;
   std::mt19937_64 rng_{20120605};
+
+  // The action source of `policy`: refined when enabled, else the stored actions as is.
+  ActionSource source_for(const PolicyFile& policy);
 };
 
 }  // namespace fg::viewer

@@ -12,6 +12,7 @@
 
 #include "engine/snapshot.h"
 #include "policy/learning_setup.h"
+#include "policy/policy_controller.h"
 #include "policy/policy_state.h"
 
 namespace fg::viewer {
@@ -191,6 +192,29 @@ TEST_F(SessionTest, ResetKeepsGoalAndDriver) {
   EXPECT_EQ(s.episode().controller().cycles, 0);
   EXPECT_EQ(s.episode().goal().angle, 0.5);
   EXPECT_TRUE(s.has_policy());
+}
+
+// The ball task asks for online refinement (its "refine" section), the knob does not; switching
+// it off drives the hand with the stored actions from the next cycle on.
+TEST(Session, TheBallPolicyIsRefinedOnlineUntilSwitchedOff) {
+  const auto same = [](const GaitPoses& a, const GaitPoses& b) {
+    return a.pose[0] == b.pose[0] && a.pose[1] == b.pose[1] && a.pose[2] == b.pose[2];
+  };
+  Session knob(default_assets_dir(), "knob");
+  EXPECT_FALSE(knob.can_refine());
+  EXPECT_FALSE(knob.refine_enabled());
+  Session ball(default_assets_dir(), "ball");
+  ASSERT_TRUE(ball.has_policy()) << ball.policy_error();
+  ASSERT_TRUE(ball.refine_enabled());
+  const GaitPoses refined = ball.episode().current_poses();
+  ball.set_refine_enabled(false);
+  EXPECT_FALSE(ball.refine_enabled());
+  EXPECT_TRUE(ball.has_policy());
+  const Episode& e = ball.episode();
+  const GaitPoses stored =
+      policy_action_source(*ball.policy(), ball.assets().hand)(e.sim(), e.goal());
+  EXPECT_TRUE(same(e.current_poses(), stored));
+  EXPECT_FALSE(same(refined, stored));
 }
 
 TEST(Session, IsDeterministicWithTheShippedAssets) {

@@ -439,6 +439,7 @@ void App::apply(const PanelRequests& r) {
   if (r.random_goal) set_goal(session_->random_goal());
   if (r.screenshot) screenshot_requested_ = true;
   if (r.choose_policy) choose_policy(r.policy_file);
+  if (r.toggle_refine) session_->set_refine_enabled(!session_->refine_enabled());
   if (!r.switch_task.empty()) switch_task(r.switch_task);
 }
 
