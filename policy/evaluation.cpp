@@ -73,16 +73,13 @@ std::vector<GoalResult> evaluate_goals(const Assets& assets, const PolicyFile& p
                                        int threads, const RefineParams& refine) {
   std::vector<GoalResult> results(goals.size());
   if (refining(refine)) {
-    const LearningSetup setup = make_learning_setup(assets);
-    RolloutPool pool(assets, threads);
+    Refiner refiner(assets, threads);
     for (size_t i = 0; i < goals.size(); ++i) {
       // Each goal's searches are seeded by its index, so a goal's result does not depend on
       // which goals ran before it.
       RefineParams goal_refine = refine;
       goal_refine.seed = refine.seed + i;
-      const ActionSource source =
-          refined_action_source(policy, setup, assets.hand, pool, goal_refine);
-      results[i] = run_goal(assets, source, goals[i], params);
+      results[i] = run_goal(assets, refiner.source(policy, goal_refine), goals[i], params);
     }
     return results;
   }
@@ -105,12 +102,10 @@ std::vector<GoalResult> evaluate_sequential(const Assets& assets, const PolicyFi
   std::vector<GoalResult> results;
   if (goals.empty()) return results;
   Episode episode(assets, goals[0]);
-  std::unique_ptr<LearningSetup> setup;
-  std::unique_ptr<RolloutPool> pool;
+  std::unique_ptr<Refiner> refiner;
   if (refining(refine)) {
-    setup = std::make_unique<LearningSetup>(make_learning_setup(assets));
-    pool = std::make_unique<RolloutPool>(assets, threads);
-    episode.set_action_source(refined_action_source(policy, *setup, assets.hand, *pool, refine));
+    refiner = std::make_unique<Refiner>(assets, threads);
+    episode.set_action_source(refiner->source(policy, refine));
   } else {
     episode.set_action_source(policy_action_source(policy, assets.hand));
   }

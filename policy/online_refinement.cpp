@@ -5,6 +5,7 @@
 
 #include "engine/json_reader.h"
 #include "policy/cycle_optimizer.h"
+#include "policy/policy_controller.h"
 #include "policy/policy_state.h"
 
 namespace fg {
@@ -26,9 +27,7 @@ ActionSource refined_action_source(const PolicyFile& policy, const LearningSetup
   return [&policy, &setup, &hand, &pool, params, cycle](const Simulation& sim, const Goal& goal) {
     const ActionVector start_action = policy.policy.action(policy_state(sim, goal));
     RolloutSettings settings = setup.rollout;
-    settings.value = [&policy](const Simulation& s, const Goal& g) {
-      return policy.policy.value(policy_state(s, g));
-    };
+    settings.value = policy_value_function(policy.policy);
     OptimizerParams search = setup.optimizer;
     search.lambda = params.lambda;
     search.sigma = params.sigma;
@@ -49,6 +48,13 @@ ActionSource refined_action_source(const PolicyFile& policy, const LearningSetup
     if (fallback[1].objective <= best.rollout.objective) return setup.cradle;
     return decode_action(policy.basis, hand, best.action);
   };
+}
+
+Refiner::Refiner(const Assets& assets, int threads)
+    : hand_(assets.hand), setup_(make_learning_setup(assets)), pool_(assets, threads) {}
+
+ActionSource Refiner::source(const PolicyFile& policy, const RefineParams& params) {
+  return refined_action_source(policy, setup_, hand_, pool_, params);
 }
 
 }  // namespace fg

@@ -42,4 +42,18 @@ ActionSource refined_action_source(const PolicyFile& policy, const LearningSetup
                                    const HandModel& hand, RolloutPool& pool,
                                    const RefineParams& params);
 
+/// What refinement needs besides the policy: the task's learning setup and a rollout pool.
+class Refiner {
+ public:
+  /// Reads the setup of `assets` (which must outlive this) and starts `threads` rollout threads.
+  Refiner(const Assets& assets, int threads);
+  /// A refined action source for `policy`; policy and this Refiner must outlive it.
+  ActionSource source(const PolicyFile& policy, const RefineParams& params);
+
+ private:
+  const HandModel& hand_;
+  LearningSetup setup_;
+  RolloutPool pool_;
+};
+
 }  // namespace fg

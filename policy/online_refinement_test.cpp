@@ -30,9 +30,7 @@ struct KnobRefinement {
   // The objective of one cycle of `poses` from the simulation's current state.
   double predicted(RolloutPool& pool, const GaitPoses& poses) {
     RolloutSettings settings = setup.rollout;
-    settings.value = [this](const Simulation& s, const Goal& g) {
-      return policy.policy.value(policy_state(s, g));
-    };
+    settings.value = policy_value_function(policy.policy);
     return pool.evaluate(sim.save(), goal, {poses}, settings)[0].objective;
   }
   Assets assets;

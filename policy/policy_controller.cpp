@@ -10,4 +10,10 @@ ActionSource policy_action_source(const PolicyFile& policy, const HandModel& han
   };
 }
 
+ValueFunction policy_value_function(const KnnPolicy& policy) {
+  return [&policy](const Simulation& sim, const Goal& goal) {
+    return policy.value(policy_state(sim, goal));
+  };
+}
+
 }  // namespace fg

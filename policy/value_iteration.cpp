@@ -6,6 +6,7 @@
 #include "engine/file_util.h"
 #include "engine/json_reader.h"
 #include "policy/cycle_optimizer.h"
+#include "policy/policy_controller.h"
 #include "policy/policy_file.h"
 
 namespace fg {
@@ -117,9 +118,7 @@ void ValueIteration::step(TrainingRun& run) {
   const KnnPolicy current = policy(run);
 
   RolloutSettings settings = setup_.rollout;
-  settings.value = [&current](const Simulation& sim, const Goal& goal) {
-    return current.size() ? current.value(policy_state(sim, goal)) : 0.0;
-  };
+  settings.value = policy_value_function(current);
   OptimizerParams opt = setup_.optimizer;
   opt.max_generations = params_.generations;
   TrainingEntry& entry = run.entries[i];

@@ -79,16 +79,14 @@ int run(const RunOptions& o) {
   }
   Episode episode(assets, o.goal.resolve(*assets.task, o.seed));
   std::optional<PolicyFile> policy;
-  std::unique_ptr<LearningSetup> setup;
-  std::unique_ptr<RolloutPool> pool;
+  std::unique_ptr<Refiner> refiner;
   RefineParams refine;
   if (o.use_policy) {
     policy = load_policy_option(o.policy, assets);
     refine = resolve_refine(o.refine, assets.task->config());
     if (refining(refine)) {
-      setup = std::make_unique<LearningSetup>(make_learning_setup(assets));
-      pool = std::make_unique<RolloutPool>(assets, resolve_threads(0));
-      episode.set_action_source(refined_action_source(*policy, *setup, assets.hand, *pool, refine));
+      refiner = std::make_unique<Refiner>(assets, resolve_threads(0));
+      episode.set_action_source(refiner->source(*policy, refine));
     } else {
       episode.set_action_source(policy_action_source(*policy, assets.hand));
     }

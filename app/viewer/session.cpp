@@ -34,18 +34,22 @@ std::vector<std::string> list_policies(const std::string& assets_dir) {
   return out;
 }
 
+// The cycle the optimiser starts from (the task's optimizer.initial_poses), decoded like an
+// action: what runs when no policy does.
+GaitPoses fixed_cycle_of(const Assets& assets) {
+  const LearningSetup setup = make_learning_setup(assets);
+  return decode_action(setup.basis, assets.hand, setup.initial_action);
+}
+
 }  // namespace
 
 Session::Session(const std::string& assets_dir, const std::string& task)
     : assets_(load(assets_dir, task)),
       episode_(std::make_unique<Episode>(*assets_, assets_->task->default_goal())),
-      setup_(make_learning_setup(*assets_)),
+      fixed_cycle_(fixed_cycle_of(*assets_)),
       refine_params_(load_refine_params(assets_->task->config())),
       gizmo_(gizmo_frame(episode_->sim())),
       policy_files_(list_policies(assets_dir)) {
-  // The cycle the optimiser starts from (the task's optimizer.initial_poses), decoded like an
-  // action: what runs when no policy does.
-  fixed_cycle_ = decode_action(setup_.basis, assets_->hand, setup_.initial_action);
   use_fixed_cycle();
   const std::string shipped = shipped_policy_path(*assets_);
   if (fs::exists(shipped)) {
@@ -83,11 +87,11 @@ void Session::use_policy(PolicyFile policy, const std::string& path) {
 
 ActionSource Session::source_for(const PolicyFile& policy) {
   if (!refine_enabled()) return policy_action_source(policy, assets_->hand);
-  if (!pool_) {
-    pool_ = std::make_unique<RolloutPool>(
+  if (!refiner_) {
+    refiner_ = std::make_unique<Refiner>(
         *assets_, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   }
-  return refined_action_source(policy, setup_, assets_->hand, *pool_, refine_params_);
+  return refiner_->source(policy, refine_params_);
 }
 
 void Session::set_refine_enabled(bool on) {

@@ -12,10 +12,8 @@
 #include "app/viewer/goal_gizmo.h"
 #include "engine/assets.h"
 #include "engine/episode.h"
-#include "policy/learning_setup.h"
 #include "policy/online_refinement.h"
 #include "policy/policy_file.h"
-#include "policy/rollout_pool.h"
 
 namespace fg::viewer {
 
@@ -104,11 +102,10 @@ class Session {
   std::unique_ptr<Episode> episode_;
   GaitPoses fixed_cycle_;
   std::unique_ptr<PolicyFile> policy_;
-  // Online refinement: the pool is built the first time a refined policy runs.
-  LearningSetup setup_;
+  // Online refinement: the refiner (its rollout threads) is built when a refined policy first runs.
   RefineParams refine_params_;
   bool refine_enabled_ = true;
-  std::unique_ptr<RolloutPool> pool_;
+  std::unique_ptr<Refiner> refiner_;
   std::string policy_path_;
   std::string driver_label_ = kFixedCycleLabel;
   std::string policy_error_;
