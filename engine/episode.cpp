@@ -74,6 +74,15 @@ void Episode::reset() {
   }
 }
 
+void Episode::restart_from(const SimSnapshot& s) {
+  sim_.restore(s);
+  stats_ = EpisodeStats{};
+  if (source_) {
+    controller_ = ControllerState{};
+    begin_cycle();
+  }
+}
+
 double Episode::task_error() const { return task_.error(sim_.object_state(), goal_); }
 
 }  // namespace fg

@@ -42,6 +42,9 @@ class Episode {
   void set_goal(const Goal& goal);
   /// Back to the start state; statistics and controller cleared.
   void reset();
+  /// Continues from `s` at the start of a new cycle (statistics and controller cleared), e.g.
+  /// to predict where a cycle will end.
+  void restart_from(const SimSnapshot& s);
 
   const Goal& goal() const { return goal_; }
   /// Task error L_T of the current state.

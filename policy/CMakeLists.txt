@@ -1,14 +1,17 @@
 # Learning: CMA-ES, the natural-pose basis, the cycle objective, parallel rollouts. No GUI.
 add_library(fg_policy
   action_file.cpp
+  aggregation.cpp
   cmaes.cpp
   cycle_optimizer.cpp
+  cycle_planner.cpp
   evaluation.cpp
   knn_policy.cpp
   learning_setup.cpp
   objective.cpp
   online_refinement.cpp
   policy_controller.cpp
+  policy_driver.cpp
   policy_file.cpp
   policy_state.cpp
   pose_basis.cpp

@@ -22,7 +22,8 @@ OptimizerParams load_optimizer_params(const TaskConfig& task) {
 CycleOptimum optimize_cycle(RolloutPool& pool, const PoseBasis& basis, const HandModel& hand,
                             const SimSnapshot& start, const Goal& goal, const ActionVector& mean0,
                             const OptimizerParams& params, const RolloutSettings& settings,
-                            uint64_t seed, const Eigen::MatrixXd& covariance0) {
+                            uint64_t seed, const Eigen::MatrixXd& covariance0,
+                            const GenerationCallback& after_generation) {
   CmaesOptions options;
   options.lambda = params.lambda;
   options.sigma0 = params.sigma;
@@ -53,6 +54,11 @@ CycleOptimum optimize_cycle(RolloutPool& pool, const PoseBasis& basis, const Han
       }
     }
     cmaes.tell(fitness);
+    if (after_generation) {
+      best.evaluations = static_cast<int>(cmaes.evaluations());
+      best.generations = cmaes.generation();
+      if (!after_generation(best)) break;
+    }
   }
   best.evaluations = static_cast<int>(cmaes.evaluations());
   best.generations = cmaes.generation();

@@ -2,6 +2,7 @@
 // OPTIMIZE(s) of paper Alg. 1: CMA-ES over the 24 pose coefficients of one full cycle
 // (phases are optimised together, §4.1), each generation evaluated in parallel.
 
+#include <functional>
 #include <string>
 
 #include "engine/assets.h"
@@ -38,11 +39,16 @@ struct CycleOptimum {
   Eigen::MatrixXd covariance;
 };
 
+/// Called after every generation with the best so far; returning false stops the search there
+/// (an anytime search hands over what it has).
+using GenerationCallback = std::function<bool(const CycleOptimum& best_so_far)>;
+
 /// Runs CMA-ES from `mean0` (and `covariance0` when not empty) for the state `start` and goal.
 /// Same seed, same answer, for any number of threads in `pool`.
 CycleOptimum optimize_cycle(RolloutPool& pool, const PoseBasis& basis, const HandModel& hand,
                             const SimSnapshot& start, const Goal& goal, const ActionVector& mean0,
                             const OptimizerParams& params, const RolloutSettings& settings,
-                            uint64_t seed, const Eigen::MatrixXd& covariance0 = Eigen::MatrixXd());
+                            uint64_t seed, const Eigen::MatrixXd& covariance0 = Eigen::MatrixXd(),
+                            const GenerationCallback& after_generation = nullptr);
 
 }  // namespace fg

@@ -11,6 +11,7 @@
 #include "engine/episode.h"
 #include "engine/json_reader.h"
 #include "policy/policy_controller.h"
+#include "policy/policy_driver.h"
 
 namespace fg {
 
@@ -39,9 +40,11 @@ GoalResult run_goal(const Assets& assets, const ActionSource& source, const Goal
   const Task& task = *assets.task;
   GoalResult r;
   r.goal = goal;
+  r.met_at_start = within_tolerance(task, p, episode.sim().object_state(), goal);
   const int steps = static_cast<int>(std::lround(p.seconds / episode.sim().dt()));
   bool inside = false;
-  for (int i = 0; i < steps; ++i) {
+  // A dropped ball stays dropped: the episode's outcome is known.
+  for (int i = 0; i < steps && !episode.stats().dropped; ++i) {
     episode.step();
     const bool now = within_tolerance(task, p, episode.sim().object_state(), goal);
     if (now && !inside) r.time_to_goal = episode.sim().time();
@@ -55,6 +58,7 @@ GoalResult run_goal(const Assets& assets, const ActionSource& source, const Goal
   r.final_rotation_error = task.rotation_error(s, goal);
   r.final_position_error = task.position_error(s, goal);
   r.nan_resets = episode.sim().warnings().nan_resets;
+  r.simulated_seconds = episode.sim().time();
   return r;
 }
 
@@ -73,13 +77,14 @@ std::vector<GoalResult> evaluate_goals(const Assets& assets, const PolicyFile& p
                                        int threads, const RefineParams& refine) {
   std::vector<GoalResult> results(goals.size());
   if (refining(refine)) {
-    Refiner refiner(assets, threads);
     for (size_t i = 0; i < goals.size(); ++i) {
       // Each goal's searches are seeded by its index, so a goal's result does not depend on
       // which goals ran before it.
       RefineParams goal_refine = refine;
       goal_refine.seed = refine.seed + i;
-      results[i] = run_goal(assets, refiner.source(policy, goal_refine), goals[i], params);
+      PolicyDriver driver(assets, policy, goal_refine, PlannerClock::kBudgeted, threads);
+      results[i] = run_goal(assets, driver.source(), goals[i], params);
+      results[i].planner = driver.planner()->stats();
     }
     return results;
   }
@@ -102,19 +107,17 @@ std::vector<GoalResult> evaluate_sequential(const Assets& assets, const PolicyFi
   std::vector<GoalResult> results;
   if (goals.empty()) return results;
   Episode episode(assets, goals[0]);
-  std::unique_ptr<Refiner> refiner;
-  if (refining(refine)) {
-    refiner = std::make_unique<Refiner>(assets, threads);
-    episode.set_action_source(refiner->source(policy, refine));
-  } else {
-    episode.set_action_source(policy_action_source(policy, assets.hand));
-  }
+  PolicyDriver driver(assets, policy, refine, PlannerClock::kBudgeted, threads);
+  episode.set_action_source(driver.source());
   const Task& task = *assets.task;
   const double dt = episode.sim().dt();
+  PlannerStats before;
   for (const Goal& goal : goals) {
     episode.set_goal(goal);
+    driver.goal_changed(goal);
     GoalResult r;
     r.goal = goal;
+    r.met_at_start = within_tolerance(task, p, episode.sim().object_state(), goal);
     const double start = episode.sim().time();
     const int cycles_before = episode.controller().cycles;
     double inside_since = -1;
@@ -139,6 +142,18 @@ std::vector<GoalResult> evaluate_sequential(const Assets& assets, const PolicyFi
     r.final_rotation_error = task.rotation_error(s, goal);
     r.final_position_error = task.position_error(s, goal);
     r.nan_resets = episode.sim().warnings().nan_resets;
+    r.simulated_seconds = episode.sim().time() - start;
+    if (driver.planner()) {
+      const PlannerStats now = driver.planner()->stats();
+      r.planner = now;
+      r.planner.cycles -= before.cycles;
+      r.planner.planned -= before.planned;
+      r.planner.stored_better -= before.stored_better;
+      r.planner.fell_back -= before.fell_back;
+      r.planner.restarts -= before.restarts;
+      r.planner.rollouts -= before.rollouts;
+      before = now;
+    }
     results.push_back(r);
     if (!r.success) break;
   }
@@ -151,14 +166,20 @@ EvalSummary summarize(const std::vector<GoalResult>& results) {
   std::vector<double> times;
   double cycles = 0;
   bool streak = true;
+  int nontrivial_successes = 0;
   for (const GoalResult& r : results) {
     if (r.success) times.push_back(r.time_to_goal);
+    s.already_met += r.met_at_start ? 1 : 0;
+    nontrivial_successes += r.success && !r.met_at_start ? 1 : 0;
     cycles += r.cycles;
     s.drops += r.dropped ? 1 : 0;
     streak = streak && r.success;
     if (streak) ++s.consecutive_successes;
   }
   s.success_rate = static_cast<double>(times.size()) / results.size();
+  const int nontrivial = static_cast<int>(results.size()) - s.already_met;
+  if (nontrivial > 0)
+    s.success_rate_nontrivial = static_cast<double>(nontrivial_successes) / nontrivial;
   s.median_time_to_goal = percentile(times, 0.5);
   s.p90_time_to_goal = percentile(times, 0.9);
   s.mean_cycles = cycles / results.size();

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "engine/assets.h"
+#include "policy/cycle_planner.h"
 #include "policy/online_refinement.h"
 #include "policy/policy_file.h"
 
@@ -28,12 +29,19 @@ struct GoalResult {
   Goal goal;
   bool success = false;
   bool dropped = false;
+  /// The object was already within the success tolerance when the goal was set: a success
+  /// then shows no skill.
+  bool met_at_start = false;
   /// When the object last entered the tolerance (s from the goal's start), or -1.
   double time_to_goal = -1;
   int cycles = 0;
   double final_rotation_error = 0;
   double final_position_error = 0;
   int nan_resets = 0;
+  /// Simulated time the goal took (s).
+  double simulated_seconds = 0;
+  /// With refinement on: what the pipelined planner did during this goal.
+  PlannerStats planner;
 };
 
 /// Summary over goals.
@@ -43,6 +51,10 @@ struct EvalSummary {
   double p90_time_to_goal = -1;
   double mean_cycles = 0;
   int drops = 0;
+  /// Goals already met when they were set, and the success rate over the others (-1 when
+  /// every goal was met at the start).
+  int already_met = 0;
+  double success_rate_nontrivial = -1;
   /// Sequential mode: goals reached in a row from the first.
   int consecutive_successes = 0;
 };
@@ -51,8 +63,8 @@ struct EvalSummary {
 bool within_tolerance(const Task& task, const EvalParams& p, const ObjectState& s, const Goal& g);
 
 /// Runs one fresh episode per goal, `threads` at a time; results in goal order and the same
-/// for any thread count. With refinement on, goals run one at a time and the threads run each
-/// cycle's search.
+/// for any thread count. With refinement on, goals run one at a time and the threads run the
+/// pipelined planner's searches (budgeted: deterministic).
 std::vector<GoalResult> evaluate_goals(const Assets& assets, const PolicyFile& policy,
                                        const std::vector<Goal>& goals, const EvalParams& params,
                                        int threads, const RefineParams& refine = {});
@@ -64,7 +76,8 @@ std::vector<GoalResult> evaluate_sequential(const Assets& assets, const PolicyFi
                                             const EvalParams& params, int threads = 1,
                                             const RefineParams& refine = {});
 
-/// Success rate, time-to-goal percentiles over successes, mean cycles and drops.
+/// Success rate (over all goals and over those not met at the start), time-to-goal
+/// percentiles over successes, mean cycles and drops.
 EvalSummary summarize(const std::vector<GoalResult>& results);
 
 /// Reads a goals file: one JSON object per line, {"angle": a} (knob) or {"quat": [w,x,y,z],

@@ -1,5 +1,6 @@
 #include "policy/knn_policy.h"
 
+#include <algorithm>
 #include <limits>
 #include <stdexcept>
 
@@ -47,6 +48,17 @@ Neighbours KnnPolicy::neighbours(const PolicyState& s) const {
   for (int j = 0; j < n.count; ++j) total += n.weight[j] = 1.0 / (dist[j] * dist[j]);
   for (int j = 0; j < n.count; ++j) n.weight[j] /= total;
   return n;
+}
+
+std::vector<int> KnnPolicy::nearest(const PolicyState& s, int count) const {
+  std::vector<std::pair<double, int>> d;
+  d.reserve(states_.size());
+  for (int i = 0; i < size(); ++i) d.emplace_back(state_distance(s, states_[i]), i);
+  const int n = std::min(count, size());
+  std::partial_sort(d.begin(), d.begin() + n, d.end());
+  std::vector<int> out;
+  for (int i = 0; i < n; ++i) out.push_back(d[i].second);
+  return out;
 }
 
 ActionVector KnnPolicy::action(const PolicyState& s) const {

@@ -36,6 +36,8 @@ class KnnPolicy {
   /// The k nearest states and their weights; a query at a stored state (d = 0) gets weight 1
   /// on it alone. Empty for an empty policy.
   Neighbours neighbours(const PolicyState& s) const;
+  /// Indices of the `count` nearest stored states, nearest first (ties: lower index first).
+  std::vector<int> nearest(const PolicyState& s, int count) const;
   /// Interpolated action sum w_i a_i.
   ActionVector action(const PolicyState& s) const;
   /// Interpolated value sum w_i V_i (0 for an empty policy).

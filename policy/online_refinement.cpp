@@ -17,7 +17,97 @@ RefineParams load_refine_params(const TaskConfig& task) {
   p.generations = static_cast<int>(r.at("generations").integer_in(0, 10000));
   p.lambda = static_cast<int>(r.at("lambda").integer_in(4, 10000));
   p.sigma = r.at("sigma").number_in(1e-6, 10);
+  if (r.has("rollouts_per_second"))
+    p.rollouts_per_second = r.at("rollouts_per_second").number_in(0, 1e7);
+  if (r.has("neighbours")) p.neighbours = static_cast<int>(r.at("neighbours").integer_in(0, 1000));
   return p;
+}
+
+const char* refine_choice_name(RefineChoice c) {
+  switch (c) {
+    case RefineChoice::kStored:
+      return "stored";
+    case RefineChoice::kCradle:
+      return "cradle";
+    case RefineChoice::kNeighbour:
+      return "neighbour";
+    case RefineChoice::kSearched:
+      return "searched";
+  }
+  return "?";
+}
+
+uint64_t refine_cycle_seed(const RefineParams& params, uint64_t cycle) {
+  return params.seed * 0x9E3779B97F4A7C15ull + cycle;
+}
+
+RefinedCycle refine_cycle(RolloutPool& pool, const PolicyFile& policy, const LearningSetup& setup,
+                          const HandModel& hand, const SimSnapshot& start, const Goal& goal,
+                          const RefineParams& params, uint64_t seed,
+                          const RefineProgress& progress) {
+  Simulation& sim = pool.simulation();
+  sim.restore(start);
+  const PolicyState feature = policy_state(sim, goal);
+  const ActionVector start_action = policy.policy.action(feature);
+  RolloutSettings settings = setup.rollout;
+  settings.value = policy_value_function(policy.policy);
+  // The policy's own action and a cycle that only cradles the object compete with the search:
+  // a short search must never make a cycle worse, and when every moving cycle is predicted to
+  // drop the ball, holding it in the start pose may still keep it.
+  RefinedCycle best;
+  best.poses = decode_action(policy.basis, hand, start_action);
+  best.action = start_action;
+  const std::vector<RolloutResult> fallback =
+      pool.evaluate(start, goal, {best.poses, setup.cradle}, settings);
+  best.rollout = fallback[0];
+  best.stored_objective = fallback[0].objective;
+  best.rollouts = 2;
+  if (fallback[1].objective < best.rollout.objective) {
+    best.choice = RefineChoice::kCradle;
+    best.poses = setup.cradle;
+    best.action = encode_action(policy.basis, setup.cradle.pose[0], setup.cradle.pose[1],
+                                setup.cradle.pose[2]);
+    best.rollout = fallback[1];
+  }
+  if (progress && !progress(best)) return best;
+  if (params.neighbours > 0) {
+    const std::vector<int> near = policy.policy.nearest(feature, params.neighbours);
+    std::vector<GaitPoses> candidates;
+    for (int i : near)
+      candidates.push_back(decode_action(policy.basis, hand, policy.policy.stored_action(i)));
+    const std::vector<RolloutResult> tried = pool.evaluate(start, goal, candidates, settings);
+    for (size_t i = 0; i < tried.size(); ++i) {
+      if (tried[i].objective < best.rollout.objective) {
+        best.choice = RefineChoice::kNeighbour;
+        best.action = policy.policy.stored_action(near[i]);
+        best.poses = candidates[i];
+        best.rollout = tried[i];
+      }
+    }
+    best.rollouts += static_cast<int>(tried.size());
+    if (progress && !progress(best)) return best;
+  }
+  if (params.generations <= 0) return best;
+  const int before_search = best.rollouts;
+  OptimizerParams search = setup.optimizer;
+  search.lambda = params.lambda;
+  search.sigma = params.sigma;
+  search.max_generations = params.generations;
+  // Each generation's best replaces the choice only when strictly better (ties keep the
+  // earlier), and is offered to `progress` at once: the search is anytime.
+  const GenerationCallback after_generation = [&](const CycleOptimum& o) {
+    if (o.rollout.objective < best.rollout.objective) {
+      best.choice = RefineChoice::kSearched;
+      best.action = o.action;
+      best.poses = decode_action(policy.basis, hand, o.action);
+      best.rollout = o.rollout;
+    }
+    best.rollouts = before_search + o.evaluations;
+    return !progress || progress(best);
+  };
+  optimize_cycle(pool, policy.basis, hand, start, goal, start_action, search, settings, seed,
+                 Eigen::MatrixXd(), after_generation);
+  return best;
 }
 
 ActionSource refined_action_source(const PolicyFile& policy, const LearningSetup& setup,
@@ -25,28 +115,9 @@ ActionSource refined_action_source(const PolicyFile& policy, const LearningSetup
                                    const RefineParams& params) {
   auto cycle = std::make_shared<uint64_t>(0);
   return [&policy, &setup, &hand, &pool, params, cycle](const Simulation& sim, const Goal& goal) {
-    const ActionVector start_action = policy.policy.action(policy_state(sim, goal));
-    RolloutSettings settings = setup.rollout;
-    settings.value = policy_value_function(policy.policy);
-    OptimizerParams search = setup.optimizer;
-    search.lambda = params.lambda;
-    search.sigma = params.sigma;
-    search.max_generations = params.generations;
-    const SimSnapshot now = sim.save();
-    // The policy's own action and a cycle that only cradles the object compete with the search:
-    // a short search must never make a cycle worse, and when every moving cycle is predicted to
-    // drop the ball, holding it in the start pose may still keep it.
-    const GaitPoses as_is = decode_action(policy.basis, hand, start_action);
-    const std::vector<RolloutResult> fallback =
-        pool.evaluate(now, goal, {as_is, setup.cradle}, settings);
-    const uint64_t seed = params.seed * 0x9E3779B97F4A7C15ull + (*cycle)++;
-    const CycleOptimum best =
-        optimize_cycle(pool, policy.basis, hand, now, goal, start_action, search, settings, seed);
-    // Ties go to the earlier of as-is, cradle, searched.
-    if (fallback[0].objective <= std::min(fallback[1].objective, best.rollout.objective))
-      return as_is;
-    if (fallback[1].objective <= best.rollout.objective) return setup.cradle;
-    return decode_action(policy.basis, hand, best.action);
+    return refine_cycle(pool, policy, setup, hand, sim.save(), goal, params,
+                        refine_cycle_seed(params, (*cycle)++))
+        .poses;
   };
 }
 

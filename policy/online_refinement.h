@@ -8,6 +8,7 @@
 // states; this closes that gap at a cost per cycle that the generation budget sets.
 
 #include <cstdint>
+#include <functional>
 
 #include "engine/assets.h"
 #include "engine/episode.h"
@@ -17,7 +18,7 @@
 
 namespace fg {
 
-/// The budget of the per-cycle search; generations = 0 turns refinement off.
+/// The budget of the per-cycle search; no generations and no neighbours turn refinement off.
 struct RefineParams {
   int generations = 0;
   /// Candidates per generation (CMA-ES lambda).
@@ -26,14 +27,60 @@ struct RefineParams {
   double sigma = 0.1;
   /// Seeds the searches; the n-th cycle of a source uses a seed derived from it and n.
   uint64_t seed = 1;
+  /// Pipelined planner budget: rollouts per simulated second of the cycle being executed
+  /// (what a machine running that many fits in while a cycle plays in real time); 0 spends
+  /// the whole search on every cycle.
+  double rollouts_per_second = 0;
+  /// Before the search, the stored actions of this many nearest states of S are tried as they
+  /// are from the exact state: each was optimised for a state near this one, and simulating
+  /// them picks one that works here (0: none).
+  int neighbours = 0;
 };
 
-/// Reads the task's optional "refine" section ({"generations", "lambda", "sigma"}); a task
-/// without one is not refined. Throws AssetError naming the file and field.
+/// Reads the task's optional "refine" section ({"generations", "lambda", "sigma", optional
+/// "rollouts_per_second"}); a task without one is not refined. Throws AssetError naming the file
+/// and field.
 RefineParams load_refine_params(const TaskConfig& task);
 
-/// True when refinement is on.
-inline bool refining(const RefineParams& p) { return p.generations > 0; }
+/// True when refinement is on (a search, or neighbours to try).
+inline bool refining(const RefineParams& p) { return p.generations > 0 || p.neighbours > 0; }
+
+/// Which candidate a refined cycle chose.
+enum class RefineChoice { kStored, kCradle, kNeighbour, kSearched };
+
+/// Name of a choice ("stored", "cradle", "neighbour", "searched").
+const char* refine_choice_name(RefineChoice c);
+
+/// One refined cycle: what runs and what was predicted for it.
+struct RefinedCycle {
+  GaitPoses poses;
+  /// Coefficients of the chosen action (for the cradle: the projection of its poses).
+  ActionVector action = ActionVector::Zero();
+  RefineChoice choice = RefineChoice::kStored;
+  /// Predicted rollout of the chosen cycle.
+  RolloutResult rollout;
+  /// Predicted objective of the stored action as is.
+  double stored_objective = 0;
+  /// Rollouts spent (the stored action and the cradle included).
+  int rollouts = 0;
+};
+
+/// Called with the best choice so far after the stored/cradle pair and after every search
+/// generation; returning false ends the search with that choice.
+using RefineProgress = std::function<bool(const RefinedCycle& best_so_far)>;
+
+/// The seed of a source's n-th refined cycle.
+uint64_t refine_cycle_seed(const RefineParams& params, uint64_t cycle);
+
+/// Refines `policy`'s action at `start` for `goal` with `params.generations` generations of
+/// CMA-ES from Pi(s) (the caller's thread plus the pool's). The stored action, the cradle and
+/// the nearest states' own actions compete with the search; ties go to the earlier of stored,
+/// cradle, neighbours, searched. Same seed, same
+/// result, for any thread count.
+RefinedCycle refine_cycle(RolloutPool& pool, const PolicyFile& policy, const LearningSetup& setup,
+                          const HandModel& hand, const SimSnapshot& start, const Goal& goal,
+                          const RefineParams& params, uint64_t seed,
+                          const RefineProgress& progress = nullptr);
 
 /// An action source that refines `policy`'s action for each cycle with rollouts in `pool`
 /// (policy, setup and pool must outlive it). The result depends on the seed and the state,
@@ -49,6 +96,10 @@ class Refiner {
   Refiner(const Assets& assets, int threads);
   /// A refined action source for `policy`; policy and this Refiner must outlive it.
   ActionSource source(const PolicyFile& policy, const RefineParams& params);
+  /// The learning setup refinement scores cycles with.
+  const LearningSetup& setup() const { return setup_; }
+  /// The rollout threads.
+  RolloutPool& pool() { return pool_; }
 
  private:
   const HandModel& hand_;

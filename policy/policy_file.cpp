@@ -1,5 +1,6 @@
 #include "policy/policy_file.h"
 
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -28,23 +29,43 @@ std::vector<double> to_list(const Vec& v) {
 
 }  // namespace
 
+namespace {
+
+// Sections of a task file that say how a trained policy is used, measured or extended, not
+// what it was trained on: editing them must not invalidate the policy.
+constexpr std::array<const char*, 4> kUnhashedTaskSections = {"refine", "planner", "eval",
+                                                              "aggregate"};
+
+void hash_bytes(uint64_t& h, const std::string& bytes) {
+  for (char c : bytes) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 1099511628211ull;
+  }
+  // Separate files so moving bytes between them changes the hash.
+  h ^= 0xff;
+  h *= 1099511628211ull;
+}
+
+std::string read_bytes(const std::filesystem::path& f) {
+  std::ifstream in(f, std::ios::binary);
+  if (!in) throw AssetError(f.string(), "", "cannot open file");
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+}  // namespace
+
 uint64_t asset_hash(const Assets& assets) {
   namespace fs = std::filesystem;
   const fs::path dir(assets.directory);
   uint64_t h = 1469598103934665603ull;
-  for (const fs::path& f : {dir / "hand.json", dir / "world.json", dir / "poses.json",
-                            dir / "tasks" / (assets.task->name() + ".json")}) {
-    std::ifstream in(f, std::ios::binary);
-    if (!in) throw AssetError(f.string(), "", "cannot open file");
-    char c;
-    while (in.get(c)) {
-      h ^= static_cast<unsigned char>(c);
-      h *= 1099511628211ull;
-    }
-    // Separate files so moving bytes between them changes the hash.
-    h ^= 0xff;
-    h *= 1099511628211ull;
-  }
+  for (const fs::path& f : {dir / "hand.json", dir / "world.json", dir / "poses.json"})
+    hash_bytes(h, read_bytes(f));
+  // The task file as canonical JSON without the usage-only sections.
+  nlohmann::json task = assets.task->config().document;
+  for (const char* section : kUnhashedTaskSections) task.erase(section);
+  hash_bytes(h, task.dump());
   return h;
 }
 

@@ -1,5 +1,7 @@
 #include "policy/rollout_pool.h"
 
+#include <limits>
+
 #include <stdexcept>
 
 namespace fg {
@@ -32,7 +34,12 @@ void RolloutPool::work(int slot) {
       if (next_ >= total_) return;
       i = next_++;
     }
-    RolloutResult r = run_cycle(*sims_[slot], *start_, *goal_, (*candidates_)[i], *settings_);
+    RolloutResult r;
+    if (cancel_ && cancel_->load()) {
+      r.objective = std::numeric_limits<double>::infinity();
+    } else {
+      r = run_cycle(*sims_[slot], *start_, *goal_, (*candidates_)[i], *settings_);
+    }
     std::lock_guard<std::mutex> lock(mutex_);
     (*results_)[i] = std::move(r);
     if (++finished_ == total_) done_.notify_all();

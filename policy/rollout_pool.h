@@ -3,6 +3,7 @@
 // each owning its own Simulation restored from the same snapshot. Every candidate's result
 // depends only on the candidate, so results are bitwise identical for any thread count.
 
+#include <atomic>
 #include <condition_variable>
 #include <memory>
 #include <mutex>
@@ -27,6 +28,11 @@ class RolloutPool {
   std::vector<RolloutResult> evaluate(const SimSnapshot& start, const Goal& goal,
                                       const std::vector<GaitPoses>& candidates,
                                       const RolloutSettings& settings);
+
+  /// While `*flag` is true, candidates not yet started are skipped with an infinite objective
+  /// (an anytime search that is told to stop wastes at most one rollout per thread); nullptr
+  /// turns it off.
+  void set_cancel_flag(const std::atomic<bool>* flag) { cancel_ = flag; }
 
   /// Number of threads evaluating (workers + caller).
   int threads() const { return static_cast<int>(sims_.size()); }
@@ -53,6 +59,7 @@ class RolloutPool {
   size_t total_ = 0;
   uint64_t batch_ = 0;
   bool stop_ = false;
+  const std::atomic<bool>* cancel_ = nullptr;
 };
 
 }  // namespace fg

@@ -59,6 +59,7 @@ int evaluate(const EvalOptions& o) {
                         {"time_to_goal", r.time_to_goal},
                         {"cycles", r.cycles},
                         {"dropped", r.dropped},
+                        {"met_at_start", r.met_at_start},
                         {"rotation_error", r.final_rotation_error},
                         {"position_error", r.final_position_error},
                         {"nan_resets", r.nan_resets}});
@@ -69,12 +70,28 @@ int evaluate(const EvalOptions& o) {
                             {"p90_time_to_goal", s.p90_time_to_goal},
                             {"mean_cycles", s.mean_cycles},
                             {"drops", s.drops},
+                            {"already_met", s.already_met},
+                            {"success_rate_nontrivial", s.success_rate_nontrivial},
                             {"episode_seconds", params.seconds},
                             {"wall_seconds", wall},
                             {"episodes_per_second", results.size() / std::max(wall, 1e-9)}};
   if (o.sequential) summary["consecutive_successes"] = s.consecutive_successes;
   if (refining(refine)) {
     summary["refine"] = refine_json(refine);
+    PlannerStats total;
+    for (const GoalResult& r : results) {
+      total.cycles += r.planner.cycles;
+      total.planned += r.planner.planned;
+      total.stored_better += r.planner.stored_better;
+      total.fell_back += r.planner.fell_back;
+      total.restarts += r.planner.restarts;
+      total.rollouts += r.planner.rollouts;
+    }
+    summary["planner"] = planner_json(total);
+    double simulated = 0;
+    for (const GoalResult& r : results) simulated += r.simulated_seconds;
+    summary["simulated_seconds"] = simulated;
+    summary["wall_per_simulated_second"] = wall / std::max(simulated, 1e-9);
   }
   if (o.json) {
     std::cout << nlohmann::json{{"task", assets.task->name()},
@@ -85,7 +102,8 @@ int evaluate(const EvalOptions& o) {
     return 0;
   }
   std::cout << assets.task->name() << ": " << s.success_rate * 100 << "% of " << results.size()
-            << " goals reached"
+            << " goals reached (" << s.already_met << " met at the start; "
+            << s.success_rate_nontrivial * 100 << "% of the others)"
             << (o.sequential
                     ? " in sequence (" + std::to_string(s.consecutive_successes) + " in a row)"
                     : "")

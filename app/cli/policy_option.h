@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "policy/cycle_planner.h"
 #include "policy/online_refinement.h"
 #include "policy/policy_file.h"
 
@@ -19,11 +20,14 @@ namespace fg::cli {
 /// Loads `path`, or the shipped policy when empty; throws AssetError with a hint to train.
 PolicyFile load_policy_option(const std::string& path, const Assets& assets);
 
-/// What --refine, --refine-lambda, --refine-sigma and --refine-seed gave (unset: the task's).
+/// What --refine, --refine-lambda, --refine-sigma, --refine-rate and --refine-seed gave (unset:
+/// the task's).
 struct RefineOptions {
   std::optional<int> generations;
   std::optional<int> lambda;
   std::optional<double> sigma;
+  std::optional<double> rollouts_per_second;
+  std::optional<int> neighbours;
   uint64_t seed = 1;
 };
 
@@ -33,7 +37,11 @@ void add_refine_options(CLI::App& cmd, RefineOptions& options);
 /// The task's "refine" section with the given options applied over it.
 RefineParams resolve_refine(const RefineOptions& options, const TaskConfig& task);
 
-/// {"generations", "lambda", "sigma", "seed"}: what a JSON report says refinement used.
+/// {"generations", "lambda", "sigma", "rollouts_per_second", "seed"}: what a JSON report says
+/// refinement used.
 nlohmann::json refine_json(const RefineParams& p);
+
+/// {"cycles", "planned", "stored_better", "fell_back", "restarts", "rollouts"} summed.
+nlohmann::json planner_json(const PlannerStats& s);
 
 }  // namespace fg::cli

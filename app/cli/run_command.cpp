@@ -12,6 +12,7 @@
 #include "engine/file_util.h"
 #include "policy/action_file.h"
 #include "policy/policy_controller.h"
+#include "policy/policy_driver.h"
 
 namespace fg::cli {
 
@@ -79,17 +80,14 @@ int run(const RunOptions& o) {
   }
   Episode episode(assets, o.goal.resolve(*assets.task, o.seed));
   std::optional<PolicyFile> policy;
-  std::unique_ptr<Refiner> refiner;
+  std::unique_ptr<PolicyDriver> driver;
   RefineParams refine;
   if (o.use_policy) {
     policy = load_policy_option(o.policy, assets);
     refine = resolve_refine(o.refine, assets.task->config());
-    if (refining(refine)) {
-      refiner = std::make_unique<Refiner>(assets, resolve_threads(0));
-      episode.set_action_source(refiner->source(*policy, refine));
-    } else {
-      episode.set_action_source(policy_action_source(*policy, assets.hand));
-    }
+    driver = std::make_unique<PolicyDriver>(assets, *policy, refine, PlannerClock::kBudgeted,
+                                            resolve_threads(0));
+    episode.set_action_source(driver->source());
   } else if (!o.action.empty()) {
     const ActionFile file = load_action_file(o.action, assets.hand, assets.task->name());
     episode.set_action_source(
@@ -138,6 +136,7 @@ int run(const RunOptions& o) {
   };
   if (refining(refine)) {
     out["refine"] = refine_json(refine);
+    out["planner"] = planner_json(driver->planner()->stats());
   }
   if (o.json) {
     std::cout << out.dump() << "\n";

@@ -10,6 +10,7 @@
 #include "app/cli/cli_util.h"
 #include "engine/assets.h"
 #include "engine/file_util.h"
+#include "policy/aggregation.h"
 #include "policy/policy_file.h"
 #include "policy/value_iteration.h"
 
@@ -28,6 +29,8 @@ struct TrainOptions {
   bool resume = false;
   bool quiet = false;
   std::string assets;
+  /// Dataset aggregation on top of this trained policy instead of value iteration.
+  std::string aggregate;
 };
 
 std::string duration(double s) {
@@ -37,7 +40,92 @@ std::string duration(double s) {
   return buf;
 }
 
+// Removes temporary files (OUT...tmp.<pid>) that a run killed while writing left behind.
+void clear_stale_temp_files(const std::string& out) {
+  const std::filesystem::path out_path(out);
+  const std::filesystem::path out_dir = out_path.has_parent_path() ? out_path.parent_path() : ".";
+  if (!std::filesystem::is_directory(out_dir)) return;
+  for (const auto& f : std::filesystem::directory_iterator(out_dir)) {
+    const std::string name = f.path().filename().string();
+    if (name.rfind(out_path.filename().string() + ".", 0) == 0 &&
+        name.find(".tmp.") != std::string::npos) {
+      std::filesystem::remove(f.path());
+    }
+  }
+}
+
+// `train --aggregate BASE`: DAgger rounds on top of a trained policy (policy/aggregation.h).
+int aggregate(const TrainOptions& o) {
+  const Assets assets = load_cli_assets(o.assets, o.task);
+  const PolicyFile base = load_policy_file(o.aggregate, assets);
+  const AggregationParams params = load_aggregation_params(assets.task->config());
+  const int threads = resolve_threads(o.threads);
+  const std::string checkpoint = o.out + ".checkpoint.json";
+  const std::string log = o.out + ".aggregation.csv";
+  clear_stale_temp_files(o.out);
+
+  Aggregator aggregator(assets, base, params, threads);
+  AggregationRun run;
+  if (o.resume && std::filesystem::exists(checkpoint)) {
+    run = load_aggregation_run(checkpoint);
+    if (run.task != assets.task->name() || run.seed != o.seed ||
+        run.asset_hash != asset_hash(assets) || run.rounds != params.rounds ||
+        run.goals_per_round != params.goals_per_round) {
+      throw std::invalid_argument(checkpoint +
+                                  ": was started with another task, seed, assets or aggregate "
+                                  "section; remove it or drop --resume");
+    }
+    std::cerr << "resuming " << checkpoint << " at round " << run.round + 1 << ", goal "
+              << run.next_goal + 1 << "\n";
+  } else {
+    run = aggregator.start(o.seed);
+    save_aggregation_run(checkpoint, run);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  int done_here = 0;
+  while (!run.finished()) {
+    const int round = run.round, goal = run.next_goal;
+    aggregator.step(run);
+    ++done_here;
+    save_aggregation_run(checkpoint, run);
+    write_file_atomically(log, aggregation_csv(run));
+    // The policy so far, after every round, so a long run can be measured while it goes on.
+    if (run.next_goal == 0) save_policy_file(o.out, aggregator.policy(run));
+    if (!o.quiet) {
+      const double elapsed =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const double per_goal = elapsed / done_here;
+      const int left =
+          run.finished() ? 0 : (run.rounds - run.round) * run.goals_per_round - run.next_goal;
+      const AggregationRow& last = run.log.back();
+      std::cerr << "round " << round + 1 << "/" << run.rounds << ", goal " << goal + 1 << " of "
+                << run.goals_per_round << ": " << last.labels << " labels, "
+                << (last.dropped   ? "dropped"
+                    : last.reached ? "reached"
+                                   : "not reached")
+                << "; " << run.states.size() << " labelled states, " << per_goal << " s/goal, ETA "
+                << duration(per_goal * left) << "\n";
+    }
+  }
+  PolicyFile file = aggregator.policy(run);
+  double total_seconds = 0;
+  int labels = 0;
+  for (const AggregationRow& r : run.log) total_seconds += r.seconds, labels += r.labels;
+  file.training["aggregation"] = {
+      {"base", o.aggregate},     {"seed", o.seed},
+      {"rounds", run.rounds},    {"goals_per_round", run.goals_per_round},
+      {"labels", labels},        {"threads", threads},
+      {"seconds", total_seconds}};
+  save_policy_file(o.out, file);
+  std::cout << "wrote " << o.out << ": " << file.policy.size() << " states (" << labels
+            << " labelled in " << run.rounds << " rounds), " << total_seconds
+            << " s of aggregation; log in " << log << "\n";
+  std::filesystem::remove(checkpoint);
+  return 0;
+}
+
 int train(const TrainOptions& o) {
+  if (!o.aggregate.empty()) return aggregate(o);
   const Assets assets = load_cli_assets(o.assets, o.task);
   const LearningSetup setup = make_learning_setup(assets);
   LearningParams params = load_learning_params(assets.task->config());
@@ -48,18 +136,7 @@ int train(const TrainOptions& o) {
   const std::string checkpoint = o.out + ".checkpoint.json";
   const std::string curve = o.out + ".curve.csv";
 
-  // A run killed while writing leaves its temporary file (OUT...tmp.<pid>) behind; clear them.
-  const std::filesystem::path out_path(o.out);
-  const std::filesystem::path out_dir = out_path.has_parent_path() ? out_path.parent_path() : ".";
-  if (std::filesystem::is_directory(out_dir)) {
-    for (const auto& f : std::filesystem::directory_iterator(out_dir)) {
-      const std::string name = f.path().filename().string();
-      if (name.rfind(out_path.filename().string() + ".", 0) == 0 &&
-          name.find(".tmp.") != std::string::npos) {
-        std::filesystem::remove(f.path());
-      }
-    }
-  }
+  clear_stale_temp_files(o.out);
 
   ValueIteration vi(assets, setup, params, threads);
   TrainingRun run;
@@ -146,6 +223,9 @@ void add_train_command(CLI::App& app, std::function<int()>& action) {
   cmd->add_flag("--resume", opts->resume, "Continue from OUT.checkpoint.json when it exists");
   cmd->add_flag("--quiet", opts->quiet, "No progress lines");
   cmd->add_option("--assets", opts->assets, "Assets folder; default: the shipped one");
+  cmd->add_option("--aggregate", opts->aggregate,
+                  "Instead of value iteration: dataset aggregation (the task's \"aggregate\" "
+                  "section) on top of this trained policy; writes OUT after every round");
   cmd->callback([opts, &action] { action = [opts] { return train(*opts); }; });
 }
 

@@ -5,19 +5,21 @@ pkg_check_modules(VIEWER_STB REQUIRED IMPORTED_TARGET stb)
 
 add_library(fg_viewer_core
   camera.cpp
+  demo_driver.cpp
+  frame_profile.cpp
   goal_gizmo.cpp
   scene.cpp
   session.cpp
   settings.cpp
   shortcuts.cpp
   sim_clock.cpp
+  view_args.cpp
 )
 target_include_directories(fg_viewer_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fg_viewer_core PUBLIC fg_engine fg_policy nlohmann_json::nlohmann_json)
 
 add_library(fg_viewer
   frame_capture.cpp
-  frame_profile.cpp
   mesh.cpp
   panel.cpp
   renderer.cpp
@@ -27,18 +29,23 @@ add_library(fg_viewer
   viewer_app.cpp
   window.cpp
 )
-target_link_libraries(fg_viewer PUBLIC fg_viewer_core fg_cli PRIVATE PkgConfig::VIEWER_GFX)
+# Not fg_cli: the viewer's few command-line helpers live in view_args.
+target_link_libraries(fg_viewer PUBLIC fg_viewer_core CLI11::CLI11 PRIVATE PkgConfig::VIEWER_GFX)
 # Fallback for the shaders when the binary runs outside the source or build tree.
 set_source_files_properties(resource_paths.cpp PROPERTIES
   COMPILE_DEFINITIONS "FINGERGAIT_SOURCE_SHADERS=\"${PROJECT_SOURCE_DIR}/shaders\"")
 
 if(FINGERGAIT_TESTS)
-  # Input mapping, gizmo math, clock, settings, session drivers and scene content: no window,
-  # no GL.
+  # Input mapping, gizmo math, clock, settings, session drivers, scene content, the command
+  # line's goal values and the profile's report: no window, no GL.
   fg_add_test(viewer_unit_test
     SOURCES camera_test.cpp goal_gizmo_test.cpp sim_clock_test.cpp settings_test.cpp
-            session_test.cpp scene_test.cpp shortcuts_test.cpp
+            session_test.cpp scene_test.cpp shortcuts_test.cpp view_args_test.cpp
+            frame_profile_test.cpp
     LIBS fg_viewer_core)
+
+  # The demo mode's goal changes on headless sessions (a few simulated seconds each).
+  fg_add_test(viewer_demo_test SOURCES demo_driver_test.cpp LIBS fg_viewer_core PkgConfig::ODE)
 
   # PNG checker for the screenshot smoke test (stb_image from libstb).
   add_executable(fg_png_check png_check.cpp)

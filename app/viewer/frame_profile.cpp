@@ -22,12 +22,20 @@ void each(FrameTimes& a, const FrameTimes& b, F f) {
 
 }  // namespace
 
+double real_time_factor(const RunTotals& run) {
+  return run.wall_seconds > 0 ? run.sim_seconds / run.wall_seconds : 0;
+}
+
 void FrameProfile::add(const FrameTimes& t) {
   ++frames_;
   const double k = frames_ == 1 ? 1.0 : 0.05;
   each(recent_, t, [k](double& r, double v) { r += k * (v - r); });
   recent_.steps = t.steps;
   if (frames_ <= kWarmupFrames) return;
+  if (t.total > worst_.total || worst_frame_ < 0) {
+    worst_ = t;
+    worst_frame_ = frames_ - 1;
+  }
   ++counted_;
   each(sum_, t, [](double& s, double v) { s += v; });
   sum_.steps += t.steps;
@@ -42,10 +50,10 @@ FrameTimes FrameProfile::average() const {
   return a;
 }
 
-void FrameProfile::print(std::ostream& out, int width, int height) const {
+void FrameProfile::print(std::ostream& out, int width, int height, const RunTotals& run) const {
   const FrameTimes a = average();
   const double per_step = a.steps > 0 ? a.physics * counted_ / a.steps : 0;
-  char line[160];
+  char line[200];
   std::snprintf(line, sizeof line,
                 "profile: %d frames at %dx%d (first %d skipped), %.2f ms/frame (%.1f fps)\n",
                 counted_, width, height, kWarmupFrames, a.total,
@@ -66,6 +74,19 @@ void FrameProfile::print(std::ostream& out, int width, int height) const {
   row("swap", a.swap);
   std::snprintf(line, sizeof line, "  physics steps: %d (%.2f per frame, %.3f ms per step)\n",
                 a.steps, counted_ ? static_cast<double>(a.steps) / counted_ : 0.0, per_step);
+  out << line;
+  // The worst frame says whether the view ever froze (a blocking refinement shows up here).
+  std::snprintf(line, sizeof line,
+                "worst frame %.1f ms (frame %d: %d physics steps in %.1f ms, scene %.1f ms, ImGui "
+                "%.1f ms, swap %.1f ms)\n",
+                worst_.total, worst_frame_, worst_.steps, worst_.physics,
+                worst_.scene_build + worst_.scene_render, worst_.ui_build + worst_.ui_render,
+                worst_.swap);
+  out << line;
+  std::snprintf(line, sizeof line, "  %.2f s simulated in %.2f s of render loop\n", run.sim_seconds,
+                run.wall_seconds);
+  out << line;
+  std::snprintf(line, sizeof line, "real-time factor %.2f\n", real_time_factor(run));
   out << line;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Where each frame's time goes (physics, scene, ImGui, capture, swap), for the panel and for
-// `fingergait view --profile`, which prints the averages on exit.
+// `fingergait view --profile`, which prints the averages, the worst frame and the real-time
+// factor on exit.
 
 #include <iosfwd>
 
@@ -20,7 +21,16 @@ struct FrameTimes {
   int steps = 0;
 };
 
-/// Running sums and an exponentially smoothed view for display.
+/// Simulated and wall seconds over a whole render loop.
+struct RunTotals {
+  double sim_seconds = 0;
+  double wall_seconds = 0;
+};
+
+/// Simulated seconds per wall second (0 when no wall time passed).
+double real_time_factor(const RunTotals& run);
+
+/// Running sums, the worst frame and an exponentially smoothed view for display.
 class FrameProfile {
  public:
   /// Adds one frame.
@@ -31,8 +41,13 @@ class FrameProfile {
   FrameTimes average() const;
   /// Frames added so far.
   int frames() const { return frames_; }
-  /// Prints the averages as a small table.
-  void print(std::ostream& out, int width, int height) const;
+  /// The longest frame after the warm-up (all zero before one is counted).
+  const FrameTimes& worst() const { return worst_; }
+  /// Index (from 0, warm-up included) of the worst frame, or -1.
+  int worst_frame() const { return worst_frame_; }
+  /// Prints the averages as a small table, then the worst frame and the line
+  /// "real-time factor X" for `run`.
+  void print(std::ostream& out, int width, int height, const RunTotals& run) const;
 
   /// Frames ignored by average() (shader compilation, first uploads, ImGui's first layout).
   static constexpr int kWarmupFrames = 10;
@@ -40,6 +55,8 @@ class FrameProfile {
  private:
   FrameTimes sum_;
   FrameTimes recent_;
+  FrameTimes worst_;
+  int worst_frame_ = -1;
   int frames_ = 0;
   int counted_ = 0;
 };

@@ -116,6 +116,33 @@ void force_bars(const Session& s) {
   }
 }
 
+// The demo's progress: goals so far and how they ended, the time on this goal against the
+// limit, and how long the object has been inside the success tolerance.
+void demo_section(const Session& s, const DemoDriver& d) {
+  const EvalParams& p = d.params();
+  ImGui::Text("demo: goal %d", d.goals());
+  ImGui::SameLine(120);
+  ImGui::TextColored(kOkColor, "%d reached", d.reached());
+  ImGui::SameLine();
+  ImGui::TextColored(kDim, "%d timed out, %d drops", d.timed_out(), d.drops());
+  ImGui::TextColored(kDim, "previous goal: %s", demo_event_name(d.last_event()));
+  char overlay[48];
+  std::snprintf(overlay, sizeof overlay, "%.1f / %.0f s on this goal", d.seconds_on_goal(),
+                p.seconds);
+  ImGui::ProgressBar(static_cast<float>(std::clamp(d.seconds_on_goal() / p.seconds, 0.0, 1.0)),
+                     ImVec2(-1, 0), overlay);
+  if (d.seconds_held() > 0) {
+    ImGui::TextColored(kOkColor, "inside the tolerance for %.2f / %.2f s", d.seconds_held(),
+                       p.hold_seconds);
+  } else if (s.assets().task->config().object_kind == ObjectKind::kHingedCylinder) {
+    ImGui::TextColored(kDim, "reached after %.2f s within %.1f deg", p.hold_seconds,
+                       p.success_rotation * kDeg);
+  } else {
+    ImGui::TextColored(kDim, "reached after %.2f s within %.0f deg and %.0f mm", p.hold_seconds,
+                       p.success_rotation * kDeg, p.success_position * 1e3);
+  }
+}
+
 // The controller's phase: colour, time against T, why the last phase ended, cycles, holding.
 void phase_section(const Session& s) {
   const Episode& ep = s.episode();
@@ -211,6 +238,7 @@ PanelRequests Panel::draw(Session& session, ViewToggles& toggles, const PanelSta
 
   if (ImGui::CollapsingHeader("Goal", ImGuiTreeNodeFlags_DefaultOpen)) {
     if (goal_section(session)) req.random_goal = true;
+    if (st.demo) demo_section(session, *st.demo);
   }
 
   if (ImGui::CollapsingHeader("Phase", ImGuiTreeNodeFlags_DefaultOpen)) phase_section(session);
@@ -283,12 +311,22 @@ void Panel::policy_chooser(Session& session, PanelRequests& req) {
     ImGui::TextColored(kDim, "k-NN policy: %d states, k = %d, asks it every cycle",
                        p->policy.size(), p->policy.k());
     if (session.can_refine()) {
-      // The search runs at the start of each cycle; the view freezes meanwhile.
+      // The planner searches the next cycle while this one runs; the view never waits for it.
       bool on = session.refine_enabled();
       if (ImGui::Checkbox("refine online", &on)) req.toggle_refine = true;
       ImGui::SameLine();
       const RefineParams& r = session.refine_params();
-      ImGui::TextColored(kDim, "%d x %d rollouts per cycle", r.generations, r.lambda);
+      ImGui::TextColored(kDim, "up to %d neighbours + %d x %d rollouts per cycle", r.neighbours,
+                         r.generations, r.lambda);
+      if (const CyclePlanner* planner = session.planner()) {
+        const PlannerStats s = planner->stats();
+        ImGui::Text("planner: %s, %.0f rollouts/s", s.planning ? "planning" : "ready",
+                    s.rollouts_per_second);
+        ImGui::Text("last plan %.3f vs stored %.3f (predicted objective)", s.planned_objective,
+                    s.stored_objective);
+        ImGui::Text("cycles %d: planned %d, stored better %d, fell back %d", s.cycles, s.planned,
+                    s.stored_better, s.fell_back);
+      }
     }
   }
   if (!session.policy_error().empty()) {

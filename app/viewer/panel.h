@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "app/viewer/demo_driver.h"
 #include "app/viewer/frame_profile.h"
 #include "app/viewer/session.h"
 #include "app/viewer/settings.h"
@@ -36,6 +37,8 @@ struct PanelRequests {
 struct PanelStatus {
   const SimClock* clock = nullptr;
   const FrameTimes* times = nullptr;
+  /// The demo's goal counts and clock, or nullptr without --demo.
+  const DemoDriver* demo = nullptr;
 };
 
 /// The panel and the help window.

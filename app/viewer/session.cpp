@@ -43,11 +43,12 @@ GaitPoses fixed_cycle_of(const Assets& assets) {
 
 }  // namespace
 
-Session::Session(const std::string& assets_dir, const std::string& task)
+Session::Session(const std::string& assets_dir, const std::string& task, PlannerClock clock)
     : assets_(load(assets_dir, task)),
       episode_(std::make_unique<Episode>(*assets_, assets_->task->default_goal())),
       fixed_cycle_(fixed_cycle_of(*assets_)),
       refine_params_(load_refine_params(assets_->task->config())),
+      clock_(clock),
       gizmo_(gizmo_frame(episode_->sim())),
       policy_files_(list_policies(assets_dir)) {
   use_fixed_cycle();
@@ -86,12 +87,19 @@ void Session::use_policy(PolicyFile policy, const std::string& path) {
 }
 
 ActionSource Session::source_for(const PolicyFile& policy) {
+  driver_.reset();
   if (!refine_enabled()) return policy_action_source(policy, assets_->hand);
-  if (!refiner_) {
-    refiner_ = std::make_unique<Refiner>(
-        *assets_, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
-  }
-  return refiner_->source(policy, refine_params_);
+  // The render loop never waits for the planner: it hands over what it has at each cycle
+  // boundary, and one core stays with rendering and physics.
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  driver_ = std::make_unique<PolicyDriver>(*assets_, policy, refine_params_, clock_,
+                                           std::max(1, cores - 1));
+  return driver_->source();
+}
+
+void Session::set_goal(const Goal& g) {
+  episode_->set_goal(g);
+  if (driver_) driver_->goal_changed(g);
 }
 
 void Session::set_refine_enabled(bool on) {
@@ -103,6 +111,7 @@ void Session::set_refine_enabled(bool on) {
 void Session::use_fixed_cycle() {
   episode_->set_action_source(
       [poses = fixed_cycle_](const Simulation&, const Goal&) { return poses; });
+  driver_.reset();
   policy_.reset();
   policy_path_.clear();
   driver_label_ = kFixedCycleLabel;

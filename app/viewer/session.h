@@ -13,6 +13,7 @@
 #include "engine/assets.h"
 #include "engine/episode.h"
 #include "policy/online_refinement.h"
+#include "policy/policy_driver.h"
 #include "policy/policy_file.h"
 
 namespace fg::viewer {
@@ -35,15 +36,18 @@ class Session {
   /// Loads `task` from `assets_dir` (throws AssetError / std::invalid_argument) and starts an
   /// episode at the task's default goal, driven by the task's shipped policy when it exists and
   /// loads, else by the fixed cycle (policy_error() then says why).
-  Session(const std::string& assets_dir, const std::string& task);
+  /// `clock` paces the planner: the wall clock when a person watches, budgeted (deterministic,
+  /// the caller waits) for screenshots and videos.
+  Session(const std::string& assets_dir, const std::string& task,
+          PlannerClock clock = PlannerClock::kWallClock);
 
   /// One physics step of the episode (controller included), recorded in the history.
   void step();
   /// Episode, controller and history back to the start; the goal and the driver stay.
   void reset();
   /// Sets the goal (throws std::invalid_argument when out of range); a policy sees it at the
-  /// start of its next cycle.
-  void set_goal(const Goal& g) { episode_->set_goal(g); }
+  /// start of its next cycle, a plan in flight restarts for it.
+  void set_goal(const Goal& g);
   /// A goal drawn from the task's range (the viewer's own seeded generator).
   Goal random_goal() { return assets_->task->sample_goal(rng_); }
 
@@ -59,13 +63,15 @@ class Session {
 
   /// True when the task's "refine" section asks for online refinement of policy actions.
   bool can_refine() const { return refining(refine_params_); }
-  /// Whether a policy's actions are refined online (on by default where the task asks for it;
-  /// each cycle then starts with a search that blocks the caller for a moment).
+  /// Whether a policy's actions are refined online (on by default where the task asks for it):
+  /// the pipelined planner searches the next cycle on worker threads while this one runs.
   bool refine_enabled() const { return can_refine() && refine_enabled_; }
   /// The task's refinement budget.
   const RefineParams& refine_params() const { return refine_params_; }
   /// Turns online refinement on or off; a running policy starts a new cycle with it.
   void set_refine_enabled(bool on);
+  /// The planner refining the running policy's actions, or nullptr.
+  const CyclePlanner* planner() const { return driver_ ? driver_->planner() : nullptr; }
   /// True while a policy (not the fixed cycle) drives the hand.
   bool has_policy() const { return policy_ != nullptr; }
   /// The running policy, or nullptr.
@@ -102,10 +108,12 @@ class Session {
   std::unique_ptr<Episode> episode_;
   GaitPoses fixed_cycle_;
   std::unique_ptr<PolicyFile> policy_;
-  // Online refinement: the refiner (its rollout threads) is built when a refined policy first runs.
+  // Online refinement: a planner for the running policy (its threads leave a core to
+  // rendering and physics), built when a refined policy runs.
   RefineParams refine_params_;
   bool refine_enabled_ = true;
-  std::unique_ptr<Refiner> refiner_;
+  PlannerClock clock_;
+  std::unique_ptr<PolicyDriver> driver_;
   std::string policy_path_;
   std::string driver_label_ = kFixedCycleLabel;
   std::string policy_error_;

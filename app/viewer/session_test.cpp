@@ -194,8 +194,8 @@ TEST_F(SessionTest, ResetKeepsGoalAndDriver) {
   EXPECT_TRUE(s.has_policy());
 }
 
-// The ball task asks for online refinement (its "refine" section), the knob does not; switching
-// it off drives the hand with the stored actions from the next cycle on.
+// The ball task asks for online refinement (its "refine" section), the knob does not; with it
+// on a planner serves the cycles, switched off the stored actions run from the next cycle on.
 TEST(Session, TheBallPolicyIsRefinedOnlineUntilSwitchedOff) {
   const auto same = [](const GaitPoses& a, const GaitPoses& b) {
     return a.pose[0] == b.pose[0] && a.pose[1] == b.pose[1] && a.pose[2] == b.pose[2];
@@ -203,25 +203,48 @@ TEST(Session, TheBallPolicyIsRefinedOnlineUntilSwitchedOff) {
   Session knob(default_assets_dir(), "knob");
   EXPECT_FALSE(knob.can_refine());
   EXPECT_FALSE(knob.refine_enabled());
+  EXPECT_EQ(knob.planner(), nullptr);
   Session ball(default_assets_dir(), "ball");
   ASSERT_TRUE(ball.has_policy()) << ball.policy_error();
   ASSERT_TRUE(ball.refine_enabled());
-  const GaitPoses refined = ball.episode().current_poses();
+  ASSERT_NE(ball.planner(), nullptr);
+  EXPECT_EQ(ball.planner()->stats().cycles, 1);
   ball.set_refine_enabled(false);
   EXPECT_FALSE(ball.refine_enabled());
+  EXPECT_EQ(ball.planner(), nullptr);
   EXPECT_TRUE(ball.has_policy());
   const Episode& e = ball.episode();
   const GaitPoses stored =
       policy_action_source(*ball.policy(), ball.assets().hand)(e.sim(), e.goal());
   EXPECT_TRUE(same(e.current_poses(), stored));
-  EXPECT_FALSE(same(refined, stored));
+}
+
+// The render loop never waits for the planner: with a search far bigger than a cycle, stepping
+// the session crosses cycle boundaries while the plan is still in flight.
+TEST(Session, SimulatedTimeAdvancesWhileAPlanIsInFlight) {
+  Session ball(default_assets_dir(), "ball");
+  ASSERT_NE(ball.planner(), nullptr);
+  Goal far;
+  far.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(1.3, Eigen::Vector3d::UnitX()));
+  ball.set_goal(far);
+  ball.reset();
+  const RefineParams& r = ball.refine_params();
+  const long full_search = 2 + r.neighbours + static_cast<long>(r.generations) * r.lambda;
+  const int steps = 120;  // about six ball cycles
+  for (int i = 0; i < steps; ++i) ball.step();
+  EXPECT_NEAR(ball.episode().sim().time(), steps * ball.episode().sim().dt(), 1e-9);
+  const PlannerStats s = ball.planner()->stats();
+  EXPECT_GE(s.cycles, 3);
+  // Waiting for each plan would have cost a full search per cycle.
+  EXPECT_LT(s.rollouts, (s.cycles - 1) * full_search);
+  EXPECT_EQ(s.planned + s.stored_better + s.fell_back, s.cycles);
 }
 
 TEST(Session, IsDeterministicWithTheShippedAssets) {
   for (const char* task : {"knob", "ball"}) {
     uint64_t hashes[2];
     for (uint64_t& h : hashes) {
-      Session s(default_assets_dir(), task);
+      Session s(default_assets_dir(), task, PlannerClock::kBudgeted);
       for (int i = 0; i < 150; ++i) s.step();
       h = snapshot_hash(s.episode().sim().save());
     }

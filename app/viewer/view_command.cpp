@@ -26,11 +26,14 @@ std::string policy_task(const std::string& path) {
 }
 
 int run_view(ViewOptions o) {
-  // `view --policy FILE` without --task opens the task the policy is for.
+  // `view --policy FILE` without --task opens the task the policy is for; else a goal option
+  // names its task.
   if (o.use_policy && !o.policy.empty() && o.task.empty()) o.task = policy_task(o.policy);
-  // Headless machines must never reach GLFW (guide §4). A --policy is checked first (by
-  // run_viewer, which stops before GLFW without a display), so a bad file says so anywhere.
-  if (!o.use_policy && !display_available()) return report_no_display();
+  if (o.task.empty()) o.task = o.goal.implied_task();
+  // Headless machines must never reach GLFW (guide §4). A --policy and a goal are checked
+  // first (by run_viewer, which stops before GLFW without a display), so a bad one says so
+  // anywhere.
+  if (!o.use_policy && !o.goal.given() && !display_available()) return report_no_display();
   return run_viewer(o);
 }
 
@@ -56,7 +59,8 @@ void add_view_command(CLI::App& app, std::function<int()>& action) {
                   "Render --frames frames, one 17 ms physics step each (deterministic), write this "
                   "PNG and exit");
   cmd->add_option("--frames", o->frames,
-                  "Frames to run before exiting (default with --screenshot: 60)")
+                  "Frames to run before exiting (default with --screenshot: 60); without "
+                  "--screenshot or --record the physics keeps to real time meanwhile")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--record", o->record,
                   "Write a video (one physics step per frame, played at the simulation "
@@ -64,7 +68,20 @@ void add_view_command(CLI::App& app, std::function<int()>& action) {
   cmd->add_option("--width", o->width, "Window width (px)")->check(CLI::Range(200, 8192));
   cmd->add_option("--height", o->height, "Window height (px)")->check(CLI::Range(150, 8192));
   cmd->add_flag("--profile", o->profile,
-                "Print where frame time goes (physics, scene, ImGui) on exit");
+                "Print where frame time goes (physics, scene, ImGui), the worst frame and the "
+                "real-time factor on exit; runs at speed x1");
+  // The same options, help and messages as `fingergait run` (app/cli/goal_options).
+  cmd->add_option("--goal", o->goal.angle, "Knob goal angle (rad, absolute; the dial starts at 0)");
+  cmd->add_option("--goal-quat", o->goal.quat,
+                  "Ball goal orientation w,x,y,z (hand frame, rotation from the start)");
+  cmd->add_option("--goal-pos", o->goal.pos,
+                  "Ball goal offset x,y,z (m, hand frame, from the start position)");
+  cmd->add_flag("--demo", o->demo,
+                "Demo: a random goal at the start and a new one each time the current one is "
+                "held for the task's eval hold_seconds, after its eval seconds, or after a drop");
+  cmd->add_flag("--no-refine", o->no_refine,
+                "Start with the policy's online refinement off (the ball's blocking search; "
+                "the panel can turn it back on)");
   cmd->callback([o, &action, policy] {
     o->use_policy = policy->count() > 0;
     action = [o] { return run_view(*o); };

@@ -5,6 +5,7 @@
 #include <ctime>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include <epoxy/gl.h>
@@ -14,7 +15,7 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
-#include "app/cli/policy_option.h"
+#include "app/viewer/demo_driver.h"
 #include "app/viewer/frame_capture.h"
 #include "app/viewer/frame_profile.h"
 #include "app/viewer/panel.h"
@@ -25,6 +26,7 @@
 #include "app/viewer/settings.h"
 #include "app/viewer/shortcuts.h"
 #include "app/viewer/sim_clock.h"
+#include "app/viewer/view_args.h"
 #include "app/viewer/window.h"
 
 namespace fg::viewer {
@@ -72,12 +74,18 @@ class App {
   int open_window();
   void frame(bool last_frame, int& exit_code);
   void switch_task(const std::string& name);
+  // Starts a new session the way the options ask (refinement, demo).
+  void start_session(const std::optional<Goal>& goal);
   void choose_policy(const std::string& file);
   void apply(const PanelRequests& r);
   void set_goal(const Goal& g);
   void note(std::string text, bool error);
   void draw_overlay(float view_w);
   bool write_screenshot(const std::string& path);
+  // Screenshots and videos step in lockstep and must be deterministic: the planner is budgeted.
+  PlannerClock planner_clock() const {
+    return lockstep_ ? PlannerClock::kBudgeted : PlannerClock::kWallClock;
+  }
 
   // Input, called from GLFW's callbacks (after ImGui's own, which chain to them).
   void on_key(int key, int action, int mods);
@@ -100,6 +108,8 @@ class App {
   ViewerSettings settings_;
   std::string assets_dir_;
   std::unique_ptr<Session> session_;
+  // Set with --demo: draws the goals.
+  std::unique_ptr<DemoDriver> demo_;
   SimClock clock_{0.017};
   OrbitCamera camera_;
   Window window_;
@@ -111,6 +121,8 @@ class App {
   bool message_is_error_ = false;
   double message_time_ = -1e9;
   FrameProfile profile_;
+  // Simulated seconds stepped and wall seconds of the render loop, for the real-time factor.
+  RunTotals run_totals_;
   VideoRecorder recorder_;
   GizmoState gizmo_state_;
   MouseMode mouse_ = MouseMode::kNone;
@@ -179,17 +191,21 @@ int App::run() {
     return 2;
   }
   // Asset and policy errors are reported before any window opens, with or without a display.
-  session_ = std::make_unique<Session>(assets_dir_, task);
+  session_ = std::make_unique<Session>(assets_dir_, task, planner_clock());
   if (opts_.use_policy) {
-    PolicyFile policy = cli::load_policy_option(opts_.policy, session_->assets());
+    PolicyFile policy = load_view_policy(opts_.policy, session_->assets());
     session_->use_policy(std::move(policy), opts_.policy.empty()
                                                 ? shipped_policy_path(session_->assets())
                                                 : opts_.policy);
   }
+  std::optional<Goal> goal;
+  if (opts_.goal.given()) goal = resolve_goal(opts_.goal, *session_->assets().task);
   if (!display_available()) return report_no_display();
+  start_session(goal);
   clock_ = SimClock(session_->episode().sim().dt());
   clock_.set_lockstep(lockstep_);
-  if (use_settings_) clock_.set_speed(settings_.speed);
+  // A profile measures the machine at real time, not a remembered speed.
+  if (use_settings_ && !opts_.profile) clock_.set_speed(settings_.speed);
   camera_ = use_settings_ && settings_.has_camera && settings_.last_task == task
                 ? settings_.camera
                 : default_camera(session_->episode().sim());
@@ -210,11 +226,13 @@ int App::run() {
   }
 
   int exit_code = 0;
+  const auto loop_start = SteadyClock::now();
   while (!glfwWindowShouldClose(window_.handle())) {
     const bool last = opts_.frames > 0 && frame_index_ + 1 >= opts_.frames;
     frame(last, exit_code);
     if (last || exit_code != 0) break;
   }
+  run_totals_.wall_seconds = std::chrono::duration<double>(SteadyClock::now() - loop_start).count();
   if (recorder_.is_open()) {
     const int64_t frames = recorder_.frames();
     if (recorder_.close() != 0) {
@@ -228,11 +246,27 @@ int App::run() {
     window_.size(&settings_.window_width, &settings_.window_height);
     settings_.camera = camera_;
     settings_.has_camera = true;
-    settings_.speed = clock_.speed();
+    if (!opts_.profile) settings_.speed = clock_.speed();
     save_settings(settings_, settings_file_, std::cerr);
   }
-  if (opts_.profile) profile_.print(std::cout, framebuffer_w_, framebuffer_h_);
+  if (demo_) {
+    std::cout << "demo: " << demo_->reached() << " goals reached, " << demo_->timed_out()
+              << " timed out, " << demo_->drops() << " drops (" << session_->assets().task->name()
+              << ")\n";
+  }
+  if (opts_.profile) profile_.print(std::cout, framebuffer_w_, framebuffer_h_, run_totals_);
   return exit_code;
+}
+
+void App::start_session(const std::optional<Goal>& goal) {
+  if (opts_.no_refine) session_->set_refine_enabled(false);
+  if (opts_.demo) {
+    demo_ = std::make_unique<DemoDriver>(*session_);
+    demo_->start(*session_, goal);
+  } else if (goal) {
+    session_->set_goal(*goal);
+    session_->reset();  // the first cycle was chosen for the default goal
+  }
 }
 
 int App::open_window() {
@@ -275,7 +309,11 @@ void App::frame(bool last_frame, int& exit_code) {
   const double now = glfwGetTime();
   t.steps = clock_.advance(last_wall_ < 0 ? 0 : now - last_wall_);
   last_wall_ = now;
-  for (int i = 0; i < t.steps; ++i) session_->step();
+  for (int i = 0; i < t.steps; ++i) {
+    session_->step();
+    if (demo_) demo_->after_step(*session_);
+  }
+  run_totals_.sim_seconds += t.steps * session_->episode().sim().dt();
   t.physics = ms_since(mark);
 
   window_.framebuffer_size(&framebuffer_w_, &framebuffer_h_);
@@ -307,6 +345,7 @@ void App::frame(bool last_frame, int& exit_code) {
   draw_overlay(view_w);
   status_.clock = &clock_;
   status_.times = &profile_.recent();
+  status_.demo = demo_.get();
   PanelRequests req;
   if (show_panel_)
     req = panel_.draw(*session_, settings_.toggles, status_, static_cast<float>(ww),
@@ -360,6 +399,7 @@ void App::draw_overlay(float view_w) {
   ImDrawList* dl = ImGui::GetBackgroundDrawList();
   std::string line;
   if (clock_.paused()) line += "PAUSED  ";
+  if (demo_) line += "DEMO  ";
   if (clock_.speed() != 1.0 && !lockstep_) {
     char s[32];
     std::snprintf(s, sizeof s, "speed x%g  ", clock_.speed());
@@ -398,8 +438,9 @@ void App::draw_overlay(float view_w) {
 
 void App::switch_task(const std::string& name) {
   try {
-    auto next = std::make_unique<Session>(assets_dir_, name);
+    auto next = std::make_unique<Session>(assets_dir_, name, planner_clock());
     session_ = std::move(next);
+    start_session(std::nullopt);
   } catch (const std::exception& e) {
     note(std::string("cannot load task ") + name + ": " + e.what(), true);
     return;

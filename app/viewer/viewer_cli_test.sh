@@ -2,7 +2,7 @@
 # Without a display the viewer says so in one line, points at `fingergait run` and exits 2,
 # both as `fingergait view` and as plain `fingergait`. A --policy is loaded first: a missing,
 # corrupt or wrong-task file is one line naming it and exit 2 (display or not); a good one gets
-# as far as the display check.
+# as far as the display check. Goal options likewise.
 #
 #   viewer_cli_test.sh FINGERGAIT ASSETS_DIR
 set -u
@@ -68,6 +68,21 @@ if [ ! -f "$assets/policies/ball.json" ]; then
   headless view --task ball --assets "$assets" --policy
   expect_refused "fingergait train --task ball" view --task ball --policy
 fi
+
+# Goal options are checked like `run`'s, before the display check: one line, exit 2. Without
+# --task, --goal opens the knob (whatever task is remembered).
+headless view --task knob --assets "$assets" --goal 9
+expect_refused "knob goal angle 9 rad is outside" view --task knob --goal 9
+headless view --assets "$assets" --goal 9
+expect_refused "knob goal angle 9 rad is outside" view --goal 9
+headless view --task knob --assets "$assets" --goal-pos 0,0,0
+expect_refused "apply to the ball task" view --task knob --goal-pos 0,0,0
+headless view --task ball --assets "$assets" --goal-quat 1,0,0 --no-refine
+expect_refused "expected 4 comma-separated numbers" view --task ball --goal-quat 1,0,0
+headless view --task knob --assets "$assets" --goal abc
+expect_refused "--goal" view --task knob --goal abc
+headless view --task knob --assets "$assets" --goal 0.5 --demo
+expect_no_display view --task knob --goal 0.5 --demo
 
 # A display name that cannot be opened: glfwInit fails, one line, exit 2.
 msg=$(env -u WAYLAND_DISPLAY DISPLAY=:987 "$exe" view --task ball 2>&1)

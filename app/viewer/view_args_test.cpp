@@ -1,0 +1,67 @@
+// The view command's goal values: parsed and checked like `fingergait run`'s, one-line errors
+// naming the option.
+#include "app/viewer/view_args.h"
+
+#include <stdexcept>
+
+#include <gtest/gtest.h>
+
+namespace fg::viewer {
+namespace {
+
+std::string error_of(const GoalArgs& a, const Task& t) {
+  try {
+    resolve_goal(a, t);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ViewArgs, GoalsForTheKnob) {
+  const Assets knob = load_assets(default_assets_dir(), "knob");
+  GoalArgs a;
+  EXPECT_FALSE(a.given());
+  EXPECT_EQ(a.implied_task(), "");
+  EXPECT_EQ(resolve_goal(a, *knob.task).angle, knob.task->default_goal().angle);
+  a.angle = 0.7;
+  EXPECT_TRUE(a.given());
+  EXPECT_EQ(a.implied_task(), "knob");
+  EXPECT_DOUBLE_EQ(resolve_goal(a, *knob.task).angle, 0.7);
+  a.angle = 99;
+  EXPECT_NE(error_of(a, *knob.task).find("knob goal angle 99 rad is outside"), std::string::npos);
+  a = GoalArgs{};
+  a.quat = "1,0,0,0";
+  EXPECT_NE(error_of(a, *knob.task).find("apply to the ball task"), std::string::npos);
+}
+
+TEST(ViewArgs, GoalsForTheBall) {
+  const Assets ball = load_assets(default_assets_dir(), "ball");
+  GoalArgs a;
+  a.pos = "0.002, 0, -0.001";
+  EXPECT_EQ(a.implied_task(), "ball");
+  // The part not given is the start's (like `run`), not the task's default rotation.
+  Goal g = resolve_goal(a, *ball.task);
+  EXPECT_TRUE(g.offset.isApprox(Eigen::Vector3d(0.002, 0, -0.001)));
+  EXPECT_TRUE(g.rotation.isApprox(Eigen::Quaterniond::Identity()));
+  a.quat = "2,0,0,0";
+  g = resolve_goal(a, *ball.task);
+  EXPECT_NEAR(g.rotation.norm(), 1, 1e-12);
+  a.quat = "1,0,0";
+  EXPECT_EQ(error_of(a, *ball.task), "--goal-quat: expected 4 comma-separated numbers, got 3");
+  a.quat = "1,x,0,0";
+  EXPECT_EQ(error_of(a, *ball.task), "--goal-quat: \"x\" is not a finite number");
+  a.quat = "0,0,0,0";
+  EXPECT_EQ(error_of(a, *ball.task), "--goal-quat: expected a non-zero quaternion");
+  a.quat = "0,0,0,1";  // 180 degrees
+  EXPECT_NE(error_of(a, *ball.task).find("exceeds the task's max_rotation"), std::string::npos);
+  a.quat.clear();
+  a.pos = "0.5,0,0";
+  EXPECT_NE(error_of(a, *ball.task).find("exceeds the task's max_offset"), std::string::npos);
+  a = GoalArgs{};
+  a.angle = 1;
+  EXPECT_NE(error_of(a, *ball.task).find("--goal applies to the knob task"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace fg::viewer

@@ -1,0 +1,99 @@
+// Dataset aggregation (policy/aggregation.cpp): a doomed state keeps its drop-penalty value
+// through a checkpoint round trip, and one goal's episode adds labelled states that the
+// policy then holds, the same for any thread count.
+#include "policy/aggregation.h"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+
+namespace fg {
+namespace {
+
+std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() /
+          (name + "." + std::to_string(::getpid()) + ".json"))
+      .string();
+}
+
+TEST(Aggregation, DoomedStateKeepsItsLowValueThroughSaveAndLoad) {
+  AggregationRun run;
+  run.task = "ball";
+  run.seed = 7;
+  run.asset_hash = 0x0123456789abcdefull;
+  run.rounds = 2;
+  run.goals_per_round = 3;
+  run.round = 1;
+  run.next_goal = 2;
+  AggregatedState doomed;
+  doomed.feature.q.setConstant(0.1);
+  doomed.feature.rotation = Eigen::Quaterniond(0.6, 0.8, 0, 0);
+  doomed.feature.position = Eigen::Vector3d(0.1, -0.2, 0.3);
+  doomed.value = -10;
+  doomed.action.setConstant(0.25);
+  doomed.doomed = true;
+  AggregatedState fine = doomed;
+  fine.value = -1.0 / 3;
+  fine.doomed = false;
+  run.states = {doomed, fine};
+  run.log.push_back({0, 1, 4, true, false, 1.5});
+  const std::string path = temp_path("aggregation_roundtrip");
+  save_aggregation_run(path, run);
+  const AggregationRun back = load_aggregation_run(path);
+  std::filesystem::remove(path);
+  ASSERT_EQ(back.states.size(), 2u);
+  EXPECT_TRUE(back.states[0].doomed);
+  EXPECT_EQ(back.states[0].value, -10);
+  EXPECT_EQ(back.states[1].value, -1.0 / 3);  // exact doubles
+  EXPECT_EQ(back.states[0].action, doomed.action);
+  EXPECT_EQ(back.states[0].feature.q, doomed.feature.q);
+  EXPECT_EQ(back.round, 1);
+  EXPECT_EQ(back.next_goal, 2);
+  EXPECT_EQ(back.asset_hash, run.asset_hash);
+  ASSERT_EQ(back.log.size(), 1u);
+  EXPECT_EQ(back.log[0].labels, 4);
+}
+
+TEST(Aggregation, OneGoalAddsLabelledStatesIndependentOfThreads) {
+  const Assets assets = load_assets(FG_ASSETS_DIR, "ball");
+  const PolicyFile base = load_policy_file(shipped_policy_path(assets), assets);
+  AggregationParams params;
+  params.rounds = 1;
+  params.goals_per_round = 1;
+  params.max_cycles = 2;
+  params.teacher.generations = 1;
+  params.teacher.lambda = 6;
+  std::vector<AggregationRun> runs;
+  for (int threads : {1, 2}) {
+    Aggregator aggregator(assets, base, params, threads);
+    AggregationRun run = aggregator.start(11);
+    aggregator.step(run);
+    EXPECT_TRUE(run.finished());
+    ASSERT_GE(run.states.size(), 1u);
+    EXPECT_EQ(aggregator.policy(run).policy.size(),
+              base.policy.size() + static_cast<int>(run.states.size()));
+    runs.push_back(run);
+  }
+  ASSERT_EQ(runs[0].states.size(), runs[1].states.size());
+  for (size_t i = 0; i < runs[0].states.size(); ++i) {
+    EXPECT_EQ(runs[0].states[i].action, runs[1].states[i].action);
+    EXPECT_EQ(runs[0].states[i].value, runs[1].states[i].value);
+  }
+}
+
+TEST(Aggregation, BadSectionNamesTheField) {
+  TaskConfig task;
+  task.source_file = "tasks/ball.json";
+  task.document = nlohmann::json::parse(R"({"aggregate": {"rounds": 0}})");
+  try {
+    load_aggregation_params(task);
+    FAIL() << "accepted rounds = 0";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("rounds"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace fg
