@@ -34,6 +34,7 @@ AggregationParams load_aggregation_params(const TaskConfig& task) {
   const JsonReader a = JsonReader(task.document, task.source_file).at("aggregate");
   AggregationParams p;
   p.rounds = static_cast<int>(a.at("rounds").integer_in(1, 1000));
+  p.teacher_rounds = static_cast<int>(a.at("teacher_rounds").integer_in(0, 1000));
   p.goals_per_round = static_cast<int>(a.at("goals_per_round").integer_in(1, 100000));
   p.max_cycles = static_cast<int>(a.at("max_cycles").integer_in(1, 1000));
   p.min_goal_rotation = a.at("min_goal_rotation").number_in(0, M_PI);
@@ -54,6 +55,7 @@ AggregationRun Aggregator::start(uint64_t seed) const {
   run.seed = seed;
   run.asset_hash = asset_hash(assets_);
   run.rounds = params_.rounds;
+  run.teacher_rounds = params_.teacher_rounds;
   run.goals_per_round = params_.goals_per_round;
   return run;
 }
@@ -81,7 +83,7 @@ void Aggregator::step(AggregationRun& run) {
 
   // The student is the policy so far; it learns from every label at once.
   PolicyFile student = policy(run);
-  const bool teacher_drives = run.round == 0;
+  const bool teacher_drives = run.round < run.teacher_rounds;
   AggregationRow row;
   row.round = run.round;
   row.goal = run.next_goal;
@@ -164,6 +166,7 @@ void save_aggregation_run(const std::string& path, const AggregationRun& run) {
                               {"seed", run.seed},
                               {"asset_hash", hash},
                               {"rounds", run.rounds},
+                              {"teacher_rounds", run.teacher_rounds},
                               {"goals_per_round", run.goals_per_round},
                               {"round", run.round},
                               {"next_goal", run.next_goal},
@@ -184,6 +187,7 @@ AggregationRun load_aggregation_run(const std::string& path) {
   run.seed = root.at("seed").raw().get<uint64_t>();
   run.asset_hash = std::stoull(root.at("asset_hash").string(), nullptr, 16);
   run.rounds = static_cast<int>(root.at("rounds").integer_in(1, 1000));
+  run.teacher_rounds = static_cast<int>(root.at("teacher_rounds").integer_in(0, 1000));
   run.goals_per_round = static_cast<int>(root.at("goals_per_round").integer_in(1, 100000));
   run.round = static_cast<int>(root.at("round").integer_in(0, run.rounds));
   run.next_goal = static_cast<int>(root.at("next_goal").integer_in(0, run.goals_per_round - 1));

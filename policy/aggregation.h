@@ -4,7 +4,7 @@
 // online refinement search (the teacher) labels the state the student is in with its action.
 // Each label joins the policy as a new state, so S grows where the policy actually goes instead
 // of where value iteration's bootstrap put it (paper Alg. 1 only adds s' of its own optimised
-// cycles). Round 0 executes the teacher's choice (its trajectories are the ones worth
+// cycles). The first rounds execute the teacher's choice (its trajectories are the ones worth
 // imitating); later rounds execute the student's, so the labels cover the student's mistakes.
 // A state whose best labelled cycle still drops the ball keeps the drop penalty as its value,
 // so V(s') in later searches steers away from it.
@@ -26,6 +26,8 @@ namespace fg {
 /// Aggregation settings of a task ("aggregate" section).
 struct AggregationParams {
   int rounds = 3;
+  /// The first this many rounds execute the teacher's choice, the rest the student's.
+  int teacher_rounds = 1;
   int goals_per_round = 40;
   /// An episode ends after this many cycles, a drop, or a goal held for the eval hold time.
   int max_cycles = 12;
@@ -63,6 +65,7 @@ struct AggregationRun {
   uint64_t seed = 1;
   uint64_t asset_hash = 0;
   int rounds = 1;
+  int teacher_rounds = 1;
   int goals_per_round = 1;
   int round = 0;
   int next_goal = 0;

@@ -86,7 +86,7 @@ TEST(Aggregation, OneGoalAddsLabelledStatesIndependentOfThreads) {
 TEST(Aggregation, BadSectionNamesTheField) {
   TaskConfig task;
   task.source_file = "tasks/ball.json";
-  task.document = nlohmann::json::parse(R"({"aggregate": {"rounds": 0}})");
+  task.document = nlohmann::json::parse(R"({"aggregate": {"rounds": 0, "teacher_rounds": 1}})");
   try {
     load_aggregation_params(task);
     FAIL() << "accepted rounds = 0";

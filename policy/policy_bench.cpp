@@ -86,7 +86,7 @@ void BM_PolicyQuery(benchmark::State& state) {
   const PolicyState query = random_state();
   for (auto _ : state) benchmark::DoNotOptimize(policy.action(query));
 }
-BENCHMARK(BM_PolicyQuery)->Arg(350)->Arg(1000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PolicyQuery)->Arg(350)->Arg(1000)->Arg(1896)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace fg

@@ -70,26 +70,54 @@ TEST(EvalCli, BallResultsAreConsistent) {
   EXPECT_DOUBLE_EQ(j["summary"]["success_rate"].get<double>(), successes / 6.0);
 }
 
-// The shipped ball policy with the task's online refinement rolls the ball to goals 50-78 degrees
-// away in two or more cycles each (three goals from `eval --goals 100 --seed 1`; all three are
-// reached there and here, the bar is lower to catch regressions, not to measure).
+// The shipped ball policy with the task's pipelined planner (budgeted, deterministic) rolls the
+// ball to goals 50, 84 and 70 degrees away in two or more cycles each (goals of `eval --goals
+// 100 --seed 1`; all three are reached, the bar is lower to catch regressions, not to measure).
 TEST(EvalCli, ShippedBallPolicyRollsTheBallToGoalsOverSeveralCycles) {
   const fs::path dir = fs::temp_directory_path() / ("fg_ball_goals_" + std::to_string(getpid()));
   fs::create_directories(dir);
   const std::string goals = (dir / "goals.jsonl").string();
   std::ofstream(goals)
-      << R"({"quat": [0.9061007759874142, 0.34463799301998455, 0.2170565868524521, 0.11442235632133603], "pos": [-0.0016266294128208614, -0.005567326520132075, 0.005793039390129671]})"
+      << R"({"pos": [-0.0016266294128208614, -0.005567326520132075, 0.005793039390129671], "quat": [0.9061007759874142, 0.34463799301998455, 0.2170565868524521, 0.11442235632133603]})"
       << "\n"
-      << R"({"quat": [0.82120263667196, 0.3215831524768851, 0.3921949780955534, -0.2615217098496368], "pos": [0.007592358419309018, 0.002783335905666304, 0.003635326398197225]})"
+      << R"({"pos": [0.004576767446520198, 0.0010157322278472524, -0.00011377435908923373], "quat": [0.744716836082551, -0.034001691050002565, -0.027665437040510655, 0.665939443684103]})"
       << "\n"
-      << R"({"quat": [0.7771312084653084, 0.5140912432218266, 0.14302556420857682, 0.33364796785639883], "pos": [0.004358800757127163, -0.0017951553108841933, -0.004246830851033983]})"
+      << R"({"pos": [0.007592358419309018, 0.002783335905666304, 0.003635326398197225], "quat": [0.82120263667196, 0.3215831524768851, 0.3921949780955534, -0.2615217098496368]})"
       << "\n";
   const Outcome o = run("eval --task ball --goals-file " + goals + " --json");
   fs::remove_all(dir);
   ASSERT_EQ(o.status, 0) << o.out;
   const auto j = nlohmann::json::parse(o.out);
   EXPECT_TRUE(j["summary"].contains("refine"));  // the task's section turned it on
+  EXPECT_GE(j["summary"]["planner"]["planned"].get<int>(), 1);
   EXPECT_GE(j["summary"]["success_rate"].get<double>(), 0.6);
+  EXPECT_EQ(j["summary"]["drops"].get<int>(), 0);
+  EXPECT_GE(j["summary"]["mean_cycles"].get<double>(), 2.0);
+}
+
+// The shipped ball policy replays its own stored actions (no search at all) to goals 57-85
+// degrees away in two to eight cycles each, without a drop: four goals of `eval --goals 100
+// --seed 1 --refine 0` that it reaches there. Replay is deterministic, so all four must hold.
+TEST(EvalCli, ShippedBallPolicyReachesFarGoalsFromItsStoredActions) {
+  const fs::path dir = fs::temp_directory_path() / ("fg_ball_stored_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const std::string goals = (dir / "goals.jsonl").string();
+  std::ofstream(goals)
+      << R"({"pos": [0.0014243340926478232, -0.0070728348534713015, 0.005337553685789902], "quat": [0.8799332050046872, -0.349111356384848, 0.32161830408404124, -0.020012047656747446]})"
+      << "\n"
+      << R"({"pos": [-0.00037426221343730195, -0.006565449421258507, -0.00610725159825494], "quat": [0.8700097256832077, -0.17454850386414253, 0.32278747031782457, 0.3292782197796244]})"
+      << "\n"
+      << R"({"pos": [0.001167484420095095, 0.0018807417747590982, -0.007045046041110829], "quat": [0.7385453179228662, -0.5959646760640145, 0.3089544999663908, 0.06264212008420675]})"
+      << "\n"
+      << R"({"pos": [-0.00026206914996940834, -0.00546735796880717, -0.0024964540930426217], "quat": [0.8221119381570513, -0.33313397888523577, 0.15001466631304494, -0.4366340723566287]})"
+      << "\n";
+  const Outcome o = run("eval --task ball --goals-file " + goals + " --refine 0 --json");
+  fs::remove_all(dir);
+  ASSERT_EQ(o.status, 0) << o.out;
+  const auto j = nlohmann::json::parse(o.out);
+  EXPECT_FALSE(j["summary"].contains("refine"));
+  EXPECT_EQ(j["summary"]["already_met"].get<int>(), 0);
+  EXPECT_EQ(j["summary"]["success_rate_nontrivial"].get<double>(), 1.0);
   EXPECT_EQ(j["summary"]["drops"].get<int>(), 0);
   EXPECT_GE(j["summary"]["mean_cycles"].get<double>(), 2.0);
 }

@@ -31,6 +31,9 @@ struct TrainOptions {
   std::string assets;
   /// Dataset aggregation on top of this trained policy instead of value iteration.
   std::string aggregate;
+  int rounds = 0;
+  int teacher_rounds = -1;
+  int goals = 0;
 };
 
 std::string duration(double s) {
@@ -58,7 +61,10 @@ void clear_stale_temp_files(const std::string& out) {
 int aggregate(const TrainOptions& o) {
   const Assets assets = load_cli_assets(o.assets, o.task);
   const PolicyFile base = load_policy_file(o.aggregate, assets);
-  const AggregationParams params = load_aggregation_params(assets.task->config());
+  AggregationParams params = load_aggregation_params(assets.task->config());
+  if (o.rounds > 0) params.rounds = o.rounds;
+  if (o.teacher_rounds >= 0) params.teacher_rounds = o.teacher_rounds;
+  if (o.goals > 0) params.goals_per_round = o.goals;
   const int threads = resolve_threads(o.threads);
   const std::string checkpoint = o.out + ".checkpoint.json";
   const std::string log = o.out + ".aggregation.csv";
@@ -70,6 +76,7 @@ int aggregate(const TrainOptions& o) {
     run = load_aggregation_run(checkpoint);
     if (run.task != assets.task->name() || run.seed != o.seed ||
         run.asset_hash != asset_hash(assets) || run.rounds != params.rounds ||
+        run.teacher_rounds != params.teacher_rounds ||
         run.goals_per_round != params.goals_per_round) {
       throw std::invalid_argument(checkpoint +
                                   ": was started with another task, seed, assets or aggregate "
@@ -111,11 +118,17 @@ int aggregate(const TrainOptions& o) {
   double total_seconds = 0;
   int labels = 0;
   for (const AggregationRow& r : run.log) total_seconds += r.seconds, labels += r.labels;
-  file.training["aggregation"] = {
-      {"base", o.aggregate},     {"seed", o.seed},
-      {"rounds", run.rounds},    {"goals_per_round", run.goals_per_round},
-      {"labels", labels},        {"threads", threads},
-      {"seconds", total_seconds}};
+  // Each aggregation on top of the base is appended, so the file tells its whole recipe.
+  if (!file.training.contains("aggregations"))
+    file.training["aggregations"] = nlohmann::json::array();
+  file.training["aggregations"].push_back({{"base", o.aggregate},
+                                           {"seed", o.seed},
+                                           {"rounds", run.rounds},
+                                           {"teacher_rounds", run.teacher_rounds},
+                                           {"goals_per_round", run.goals_per_round},
+                                           {"labels", labels},
+                                           {"threads", threads},
+                                           {"seconds", total_seconds}});
   save_policy_file(o.out, file);
   std::cout << "wrote " << o.out << ": " << file.policy.size() << " states (" << labels
             << " labelled in " << run.rounds << " rounds), " << total_seconds
@@ -226,6 +239,13 @@ void add_train_command(CLI::App& app, std::function<int()>& action) {
   cmd->add_option("--aggregate", opts->aggregate,
                   "Instead of value iteration: dataset aggregation (the task's \"aggregate\" "
                   "section) on top of this trained policy; writes OUT after every round");
+  cmd->add_option("--rounds", opts->rounds, "With --aggregate: rounds (default: the task's)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--teacher-rounds", opts->teacher_rounds,
+                  "With --aggregate: rounds the teacher drives (default: the task's)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--goals", opts->goals, "With --aggregate: goals per round (default: the task's)")
+      ->check(CLI::PositiveNumber);
   cmd->callback([opts, &action] { action = [opts] { return train(*opts); }; });
 }
 
