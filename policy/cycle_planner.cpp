@@ -49,7 +49,6 @@ struct CyclePlanner::Job {
   bool predicted = false;
   bool completes = false;
   SimSnapshot predicted_start;
-  double cycle_seconds = 0;
   bool has_best = false;
   RefinedCycle best;
   bool done = false;
@@ -224,13 +223,11 @@ void CyclePlanner::run_job(uint64_t id) {
     job_->predicted = true;
     job_->completes = completed;
     job_->predicted_start = end;
-    job_->cycle_seconds = steps * predictor_.sim().dt();
   }
   if (!completed) return finish();
 
   // The search budget: what this cycle's real-time duration buys at the given rate.
   RefineParams search = params_;
-  search.seed = params_.seed;
   if (clock_ == PlannerClock::kBudgeted && rollouts_per_second_ > 0) {
     const int budget =
         static_cast<int>(std::floor(rollouts_per_second_ * steps * predictor_.sim().dt()));
