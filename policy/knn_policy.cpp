@@ -27,6 +27,9 @@ Neighbours KnnPolicy::neighbours(const PolicyState& s) const {
   std::array<double, kMaxNeighbours> dist{};
   // Insertion into a sorted list of at most k: ties keep the lower index (deterministic).
   for (int i = 0; i < size(); ++i) {
+    // Every term of d is >= 0, so a state whose joint term alone reaches the k-th distance
+    // cannot enter: skipping it before the rotation term (the costly part) changes nothing.
+    if (n.count == k_ && (s.q - states_[i].q).norm() >= dist[n.count - 1]) continue;
     const double d = state_distance(s, states_[i]);
     if (n.count == k_ && d >= dist[n.count - 1]) continue;
     int pos = n.count < k_ ? n.count++ : n.count - 1;

@@ -1,5 +1,5 @@
 // Learning-side costs: one rollout (a full gait cycle), a population of 60 on 1 and 2 threads,
-// and one k-NN policy query at the paper's ~350 states.
+// and one k-NN policy query at the paper's ~350 states and beyond, and on the shipped ball policy.
 //   build/policy/policy_bench --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
@@ -7,6 +7,8 @@
 
 #include "policy/knn_policy.h"
 #include "policy/learning_setup.h"
+#include "policy/policy_file.h"
+#include "policy/policy_state.h"
 #include "policy/rollout_pool.h"
 
 namespace fg {
@@ -87,6 +89,21 @@ void BM_PolicyQuery(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(policy.action(query));
 }
 BENCHMARK(BM_PolicyQuery)->Arg(350)->Arg(1000)->Arg(1896)->Unit(benchmark::kMicrosecond);
+
+// One query of the shipped ball policy (its real states) at the start state, 60 degrees from a
+// goal: what every ball cycle pays.
+void BM_ShippedBallPolicyQuery(benchmark::State& state) {
+  const Assets assets = load_assets(FG_ASSETS_DIR, "ball");
+  const PolicyFile file = load_policy_file(shipped_policy_path(assets), assets);
+  Simulation sim(assets.hand, assets.world, *assets.task, assets.start_pose());
+  Goal goal;
+  goal.rotation =
+      Eigen::Quaterniond(Eigen::AngleAxisd(1.05, Eigen::Vector3d(1, 1, 0).normalized()));
+  const PolicyState query = policy_state(sim, goal);
+  state.counters["states"] = file.policy.size();
+  for (auto _ : state) benchmark::DoNotOptimize(file.policy.action(query));
+}
+BENCHMARK(BM_ShippedBallPolicyQuery)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace fg
