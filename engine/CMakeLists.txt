@@ -4,6 +4,7 @@ add_library(fg_engine
   assets.cpp
   episode.cpp
   file_util.cpp
+  goal_text.cpp
   gait_controller.cpp
   grasp_quality.cpp
   hand_kinematics.cpp

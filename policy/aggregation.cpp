@@ -7,7 +7,6 @@
 #include "engine/episode.h"
 #include "engine/file_util.h"
 #include "engine/json_reader.h"
-#include "policy/evaluation.h"
 #include "policy/policy_state.h"
 #include "policy/value_iteration.h"
 
@@ -47,7 +46,12 @@ AggregationParams load_aggregation_params(const TaskConfig& task) {
 
 Aggregator::Aggregator(const Assets& assets, const PolicyFile& base,
                        const AggregationParams& params, int threads)
-    : assets_(assets), base_(base), params_(params), refiner_(assets, threads) {}
+    : assets_(assets),
+      base_(base),
+      params_(params),
+      eval_(load_eval_params(assets.task->config())),
+      gamma_(load_learning_params(assets.task->config()).gamma),
+      refiner_(assets, threads) {}
 
 AggregationRun Aggregator::start(uint64_t seed) const {
   AggregationRun run;
@@ -71,9 +75,7 @@ void Aggregator::step(AggregationRun& run) {
   const auto t0 = std::chrono::steady_clock::now();
   const Task& task = *assets_.task;
   const LearningSetup& setup = refiner_.setup();
-  const EvalParams eval = load_eval_params(task.config());
   const ObjectiveParams& w = setup.rollout.objective;
-  const double gamma = load_learning_params(task.config()).gamma;
 
   // The goal: redrawn until it is far enough from the start to need the hand.
   std::mt19937_64 rng(mix_seed(run.seed, run.round, run.next_goal, 999983));
@@ -107,7 +109,7 @@ void Aggregator::step(AggregationRun& run) {
       // Alg. 1's Bellman target from the teacher's predicted cycle: R + gamma V(s'), with V(s')
       // read back from the objective's value term (LV = -value * V(s')).
       const double next_value = w.value > 0 ? -label.rollout.terms.value / w.value : 0.0;
-      s.value = -task.error(label.rollout.object_after, g) + gamma * next_value;
+      s.value = -task.error(label.rollout.object_after, g) + gamma_ * next_value;
     }
     run.states.push_back(s);
     student.policy.add(s.feature, s.value, s.action);
@@ -116,14 +118,14 @@ void Aggregator::step(AggregationRun& run) {
   });
 
   const double dt = episode.sim().dt();
-  const int max_steps = static_cast<int>(std::lround(eval.seconds / dt));
+  const int max_steps = static_cast<int>(std::lround(eval_.seconds / dt));
   double inside_since = -1;
   for (int i = 0; i < max_steps; ++i) {
     episode.step();
     if (episode.stats().dropped) break;
-    if (within_tolerance(task, eval, episode.sim().object_state(), goal)) {
+    if (within_tolerance(task, eval_, episode.sim().object_state(), goal)) {
       if (inside_since < 0) inside_since = episode.sim().time();
-      if (episode.sim().time() - inside_since >= eval.hold_seconds - 1e-9) {
+      if (episode.sim().time() - inside_since >= eval_.hold_seconds - 1e-9) {
         row.reached = true;
         break;
       }

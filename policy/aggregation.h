@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "engine/assets.h"
+#include "policy/evaluation.h"
 #include "policy/learning_setup.h"
 #include "policy/online_refinement.h"
 #include "policy/policy_file.h"
@@ -92,6 +93,8 @@ class Aggregator {
   const Assets& assets_;
   const PolicyFile& base_;
   AggregationParams params_;
+  EvalParams eval_;
+  double gamma_;
   Refiner refiner_;
 };
 

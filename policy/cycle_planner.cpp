@@ -39,6 +39,15 @@ constexpr double kPredictionTolerance = 1e-6;
 
 }  // namespace
 
+void PlannerStats::add_counts(const PlannerStats& other, int sign) {
+  cycles += sign * other.cycles;
+  planned += sign * other.planned;
+  stored_better += sign * other.stored_better;
+  fell_back += sign * other.fell_back;
+  restarts += sign * other.restarts;
+  rollouts += sign * other.rollouts;
+}
+
 struct CyclePlanner::Job {
   uint64_t id = 0;
   /// Index of the cycle being planned (its search seed).

@@ -55,6 +55,10 @@ struct PlannerStats {
   /// Predicted objectives of the last plan handed over and of the stored action there.
   double planned_objective = 0;
   double stored_objective = 0;
+
+  /// Adds (or, with sign -1, takes away) another's counters: cycles, planned, stored_better,
+  /// fell_back, restarts and rollouts. The rest is left as it is.
+  void add_counts(const PlannerStats& other, int sign = 1);
 };
 
 /// A planner thread (plus threads - 1 rollout workers) serving one episode's cycles.

@@ -146,12 +146,7 @@ std::vector<GoalResult> evaluate_sequential(const Assets& assets, const PolicyFi
     if (driver.planner()) {
       const PlannerStats now = driver.planner()->stats();
       r.planner = now;
-      r.planner.cycles -= before.cycles;
-      r.planner.planned -= before.planned;
-      r.planner.stored_better -= before.stored_better;
-      r.planner.fell_back -= before.fell_back;
-      r.planner.restarts -= before.restarts;
-      r.planner.rollouts -= before.rollouts;
+      r.planner.add_counts(before, -1);
       before = now;
     }
     results.push_back(r);

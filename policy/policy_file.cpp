@@ -74,6 +74,17 @@ std::string shipped_policy_path(const Assets& assets) {
       .string();
 }
 
+PolicyFile load_policy_or_shipped(const std::string& path, const Assets& assets) {
+  const std::string file = path.empty() ? shipped_policy_path(assets) : path;
+  if (path.empty() && !std::filesystem::exists(file)) {
+    throw AssetError(file, "",
+                     "no shipped policy for task " + assets.task->name() +
+                         "; train one with `fingergait train --task " + assets.task->name() +
+                         " --out " + file + "`");
+  }
+  return load_policy_file(file, assets);
+}
+
 void save_policy_file(const std::string& path, const PolicyFile& p) {
   nlohmann::json components = nlohmann::json::array();
   for (int k = 0; k < kPoseComponents; ++k)

@@ -38,4 +38,8 @@ PolicyFile load_policy_file(const std::string& path, const Assets& assets);
 /// The shipped policy of the task: <assets>/policies/<task>.json.
 std::string shipped_policy_path(const Assets& assets);
 
+/// Loads `path`, or the task's shipped policy when `path` is empty; a missing shipped policy is
+/// an AssetError that says how to train one.
+PolicyFile load_policy_or_shipped(const std::string& path, const Assets& assets);
+
 }  // namespace fg

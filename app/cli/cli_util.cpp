@@ -9,31 +9,6 @@
 
 namespace fg::cli {
 
-std::vector<double> parse_numbers(const std::string& text, size_t n, const std::string& option) {
-  std::vector<double> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    size_t used = 0;
-    double v = 0;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    while (used < item.size() && std::isspace(static_cast<unsigned char>(item[used]))) ++used;
-    if (item.empty() || used != item.size() || !std::isfinite(v)) {
-      throw std::invalid_argument(option + ": \"" + item + "\" is not a finite number");
-    }
-    out.push_back(v);
-  }
-  if (out.size() != n) {
-    throw std::invalid_argument(option + ": expected " + std::to_string(n) +
-                                " comma-separated numbers, got " + std::to_string(out.size()));
-  }
-  return out;
-}
-
 namespace {
 nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 }  // namespace

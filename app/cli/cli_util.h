@@ -1,6 +1,6 @@
 #pragma once
-// Small helpers shared by the CLI subcommands: parsing lists of numbers, turning engine
-// values into JSON, and the one-line error convention.
+// Small helpers shared by the CLI subcommands: turning engine values into JSON, loading
+// assets, thread counts.
 
 #include <string>
 #include <vector>
@@ -12,9 +12,6 @@
 #include "engine/task.h"
 
 namespace fg::cli {
-
-/// Parses "a,b,c" into exactly n finite numbers; throws std::invalid_argument naming `option`.
-std::vector<double> parse_numbers(const std::string& text, size_t n, const std::string& option);
 
 /// JSON of an object state (hand frame, relative to the start).
 nlohmann::json to_json(const ObjectState& s);

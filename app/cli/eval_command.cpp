@@ -31,7 +31,7 @@ struct EvalOptions {
 
 int evaluate(const EvalOptions& o) {
   const Assets assets = load_cli_assets(o.assets, o.task);
-  const PolicyFile policy = load_policy_option(o.policy, assets);
+  const PolicyFile policy = load_policy_or_shipped(o.policy, assets);
   EvalParams params = load_eval_params(assets.task->config());
   if (o.seconds > 0) params.seconds = o.seconds;
   std::vector<Goal> goals;
@@ -79,14 +79,7 @@ int evaluate(const EvalOptions& o) {
   if (refining(refine)) {
     summary["refine"] = refine_json(refine);
     PlannerStats total;
-    for (const GoalResult& r : results) {
-      total.cycles += r.planner.cycles;
-      total.planned += r.planner.planned;
-      total.stored_better += r.planner.stored_better;
-      total.fell_back += r.planner.fell_back;
-      total.restarts += r.planner.restarts;
-      total.rollouts += r.planner.rollouts;
-    }
+    for (const GoalResult& r : results) total.add_counts(r.planner);
     summary["planner"] = planner_json(total);
     double simulated = 0;
     for (const GoalResult& r : results) simulated += r.simulated_seconds;

@@ -7,22 +7,14 @@
 
 #include <CLI/CLI.hpp>
 
-#include "engine/task.h"
+#include "engine/goal_text.h"
 
 namespace fg::cli {
 
-/// Raw goal options as given on the command line.
-struct GoalOptions {
-  std::optional<double> angle;
-  std::string quat;
-  std::string pos;
-
+/// Raw goal options as given on the command line (resolved by GoalText::resolve).
+struct GoalOptions : GoalText {
   /// Registers --goal, --goal-quat and --goal-pos on `cmd`.
   void add_to(CLI::App& cmd);
-  /// The goal these options describe for `task`: explicit, else drawn from the task's range
-  /// with `random_seed` when given, else the task's default. Checked against the range;
-  /// throws std::invalid_argument with a one-line reason.
-  Goal resolve(const Task& task, std::optional<uint64_t> random_seed = std::nullopt) const;
 };
 
 }  // namespace fg::cli

@@ -1,6 +1,6 @@
 #pragma once
-// The --policy option of run, eval and view: a given file, or the task's shipped policy; and
-// the --refine options of run and eval (online refinement of the policy's actions).
+// The --refine options of run and eval (the pipelined planner's search) and their JSON reports.
+// --policy is loaded with load_policy_or_shipped (policy/policy_file.h).
 
 #include <optional>
 #include <string>
@@ -16,9 +16,6 @@ class App;
 }
 
 namespace fg::cli {
-
-/// Loads `path`, or the shipped policy when empty; throws AssetError with a hint to train.
-PolicyFile load_policy_option(const std::string& path, const Assets& assets);
 
 /// What --refine, --refine-lambda, --refine-sigma, --refine-rate and --refine-seed gave (unset:
 /// the task's).

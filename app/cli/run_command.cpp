@@ -75,7 +75,7 @@ int run(const RunOptions& o) {
   JointVector targets = assets.start_pose();
   if (!o.pose.empty()) targets = assets.poses.get(o.pose);
   if (!o.targets.empty()) {
-    const auto v = parse_numbers(o.targets, kNumJoints, "--targets");
+    const auto v = parse_number_list(o.targets, kNumJoints, "--targets");
     for (int i = 0; i < kNumJoints; ++i) targets[i] = v[i];
   }
   Episode episode(assets, o.goal.resolve(*assets.task, o.seed));
@@ -83,7 +83,7 @@ int run(const RunOptions& o) {
   std::unique_ptr<PolicyDriver> driver;
   RefineParams refine;
   if (o.use_policy) {
-    policy = load_policy_option(o.policy, assets);
+    policy = load_policy_or_shipped(o.policy, assets);
     refine = resolve_refine(o.refine, assets.task->config());
     driver = std::make_unique<PolicyDriver>(assets, *policy, refine, PlannerClock::kBudgeted,
                                             resolve_threads(0));

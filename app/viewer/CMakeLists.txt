@@ -13,7 +13,6 @@ add_library(fg_viewer_core
   settings.cpp
   shortcuts.cpp
   sim_clock.cpp
-  view_args.cpp
 )
 target_include_directories(fg_viewer_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fg_viewer_core PUBLIC fg_engine fg_policy nlohmann_json::nlohmann_json)
@@ -29,18 +28,19 @@ add_library(fg_viewer
   viewer_app.cpp
   window.cpp
 )
-# Not fg_cli: the viewer's few command-line helpers live in view_args.
+# Not fg_cli: what the viewer shares with the CLI (goal text, policy loading) is in engine/ and
+# policy/.
 target_link_libraries(fg_viewer PUBLIC fg_viewer_core CLI11::CLI11 PRIVATE PkgConfig::VIEWER_GFX)
 # Fallback for the shaders when the binary runs outside the source or build tree.
 set_source_files_properties(resource_paths.cpp PROPERTIES
   COMPILE_DEFINITIONS "FINGERGAIT_SOURCE_SHADERS=\"${PROJECT_SOURCE_DIR}/shaders\"")
 
 if(FINGERGAIT_TESTS)
-  # Input mapping, gizmo math, clock, settings, session drivers, scene content, the command
-  # line's goal values and the profile's report: no window, no GL.
+  # Input mapping, gizmo math, clock, settings, session drivers, scene content and
+  # the profile's report: no window, no GL.
   fg_add_test(viewer_unit_test
     SOURCES camera_test.cpp goal_gizmo_test.cpp sim_clock_test.cpp settings_test.cpp
-            session_test.cpp scene_test.cpp shortcuts_test.cpp view_args_test.cpp
+            session_test.cpp scene_test.cpp shortcuts_test.cpp
             frame_profile_test.cpp
     LIBS fg_viewer_core)
 

@@ -26,7 +26,6 @@
 #include "app/viewer/settings.h"
 #include "app/viewer/shortcuts.h"
 #include "app/viewer/sim_clock.h"
-#include "app/viewer/view_args.h"
 #include "app/viewer/window.h"
 
 namespace fg::viewer {
@@ -193,13 +192,13 @@ int App::run() {
   // Asset and policy errors are reported before any window opens, with or without a display.
   session_ = std::make_unique<Session>(assets_dir_, task, planner_clock());
   if (opts_.use_policy) {
-    PolicyFile policy = load_view_policy(opts_.policy, session_->assets());
+    PolicyFile policy = load_policy_or_shipped(opts_.policy, session_->assets());
     session_->use_policy(std::move(policy), opts_.policy.empty()
                                                 ? shipped_policy_path(session_->assets())
                                                 : opts_.policy);
   }
   std::optional<Goal> goal;
-  if (opts_.goal.given()) goal = resolve_goal(opts_.goal, *session_->assets().task);
+  if (opts_.goal.given()) goal = opts_.goal.resolve(*session_->assets().task);
   if (!display_available()) return report_no_display();
   start_session(goal);
   clock_ = SimClock(session_->episode().sim().dt());

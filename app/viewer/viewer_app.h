@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "app/viewer/view_args.h"
+#include "engine/goal_text.h"
 
 namespace fg::viewer {
 
@@ -32,7 +32,7 @@ struct ViewOptions {
   /// at speed x1 whatever speed is remembered).
   bool profile = false;
   /// The goal at the start (the task's default when none is given).
-  GoalArgs goal;
+  GoalText goal;
   /// Draw a new random goal whenever the current one is reached, times out or drops.
   bool demo = false;
   /// Turn the ball policy's online refinement off at the start (the panel can turn it back on).

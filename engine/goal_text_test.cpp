@@ -1,51 +1,53 @@
-// The view command's goal values: parsed and checked like `fingergait run`'s, one-line errors
-// naming the option.
-#include "app/viewer/view_args.h"
+// Goal options as typed (engine/goal_text.cpp, used by run, optimize and view): parsed and
+// checked against the task, one-line errors naming the option.
+#include "engine/goal_text.h"
 
 #include <stdexcept>
 
 #include <gtest/gtest.h>
 
-namespace fg::viewer {
+#include "engine/assets.h"
+
+namespace fg {
 namespace {
 
-std::string error_of(const GoalArgs& a, const Task& t) {
+std::string error_of(const GoalText& a, const Task& t) {
   try {
-    resolve_goal(a, t);
+    a.resolve(t);
   } catch (const std::invalid_argument& e) {
     return e.what();
   }
   return "";
 }
 
-TEST(ViewArgs, GoalsForTheKnob) {
-  const Assets knob = load_assets(default_assets_dir(), "knob");
-  GoalArgs a;
+TEST(GoalText, GoalsForTheKnob) {
+  const Assets knob = load_assets(FG_ASSETS_DIR, "knob");
+  GoalText a;
   EXPECT_FALSE(a.given());
   EXPECT_EQ(a.implied_task(), "");
-  EXPECT_EQ(resolve_goal(a, *knob.task).angle, knob.task->default_goal().angle);
+  EXPECT_EQ(a.resolve(*knob.task).angle, knob.task->default_goal().angle);
   a.angle = 0.7;
   EXPECT_TRUE(a.given());
   EXPECT_EQ(a.implied_task(), "knob");
-  EXPECT_DOUBLE_EQ(resolve_goal(a, *knob.task).angle, 0.7);
+  EXPECT_DOUBLE_EQ(a.resolve(*knob.task).angle, 0.7);
   a.angle = 99;
   EXPECT_NE(error_of(a, *knob.task).find("knob goal angle 99 rad is outside"), std::string::npos);
-  a = GoalArgs{};
+  a = GoalText{};
   a.quat = "1,0,0,0";
   EXPECT_NE(error_of(a, *knob.task).find("apply to the ball task"), std::string::npos);
 }
 
-TEST(ViewArgs, GoalsForTheBall) {
-  const Assets ball = load_assets(default_assets_dir(), "ball");
-  GoalArgs a;
+TEST(GoalText, GoalsForTheBall) {
+  const Assets ball = load_assets(FG_ASSETS_DIR, "ball");
+  GoalText a;
   a.pos = "0.002, 0, -0.001";
   EXPECT_EQ(a.implied_task(), "ball");
   // The part not given is the start's (like `run`), not the task's default rotation.
-  Goal g = resolve_goal(a, *ball.task);
+  Goal g = a.resolve(*ball.task);
   EXPECT_TRUE(g.offset.isApprox(Eigen::Vector3d(0.002, 0, -0.001)));
   EXPECT_TRUE(g.rotation.isApprox(Eigen::Quaterniond::Identity()));
   a.quat = "2,0,0,0";
-  g = resolve_goal(a, *ball.task);
+  g = a.resolve(*ball.task);
   EXPECT_NEAR(g.rotation.norm(), 1, 1e-12);
   a.quat = "1,0,0";
   EXPECT_EQ(error_of(a, *ball.task), "--goal-quat: expected 4 comma-separated numbers, got 3");
@@ -58,10 +60,10 @@ TEST(ViewArgs, GoalsForTheBall) {
   a.quat.clear();
   a.pos = "0.5,0,0";
   EXPECT_NE(error_of(a, *ball.task).find("exceeds the task's max_offset"), std::string::npos);
-  a = GoalArgs{};
+  a = GoalText{};
   a.angle = 1;
   EXPECT_NE(error_of(a, *ball.task).find("--goal applies to the knob task"), std::string::npos);
 }
 
 }  // namespace
-}  // namespace fg::viewer
+}  // namespace fg

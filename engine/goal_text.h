@@ -1,0 +1,36 @@
+#pragma once
+// Goals and number lists as a person types them on a command line (`--goal`, `--goal-quat`,
+// `--goal-pos`, `--targets`): parsed and checked against a task with one-line errors naming the
+// option. Shared by the CLI and the viewer, neither of which links the other.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/task.h"
+
+namespace fg {
+
+/// Parses "a,b,c" into exactly n finite numbers; throws std::invalid_argument naming `option`.
+std::vector<double> parse_number_list(const std::string& text, size_t n, const std::string& option);
+
+/// --goal, --goal-quat and --goal-pos as given.
+struct GoalText {
+  std::optional<double> angle;
+  std::string quat;
+  std::string pos;
+
+  /// True when any goal option was given.
+  bool given() const { return angle.has_value() || !quat.empty() || !pos.empty(); }
+  /// The task the options are for ("knob" for --goal, "ball" for --goal-quat/--goal-pos), or
+  /// "" when none was given.
+  std::string implied_task() const;
+  /// The goal these options describe for `task`: explicit (an explicit ball goal leaves the part
+  /// not given at the start: identity, zero), else drawn from the task's range with
+  /// `random_seed` when given, else the task's default. Checked against the range; throws
+  /// std::invalid_argument with a one-line reason.
+  Goal resolve(const Task& task, std::optional<uint64_t> random_seed = std::nullopt) const;
+};
+
+}  // namespace fg
