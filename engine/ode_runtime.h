@@ -3,7 +3,9 @@
 
 namespace fg {
 
-/// Initialises ODE once per process and routes its messages to a per-thread counter.
+/// Initialises ODE once per process and routes its messages to a per-thread counter. An ODE
+/// error or failed internal assertion prints one line and exits with status 2: ODE aborts the
+/// process if its handler returns, and it cannot be unwound (its destructors assert again).
 void ensure_ode_initialized();
 
 /// Allocates ODE's per-thread data for the calling thread (once per thread).

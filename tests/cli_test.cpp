@@ -165,6 +165,35 @@ TEST_F(CliTest, NegativeMass) {
   expect_one_line_error(run_on_copy(), {"hand.json", "fingers[0].segments[1].mass", "positive"});
 }
 
+// A segment mass that ODE cannot step with (the loader has no upper range yet) makes ODE fail
+// an internal assertion: one line and status 2 instead of SIGABRT.
+TEST_F(CliTest, MassThatMakesOdeFailExitsWithOneLine) {
+  edit("hand.json", [](json& d) { d["fingers"][0]["segments"][0]["mass"] = 1e-300; });
+  expect_one_line_error(run_on_copy(), {"ODE internal error", "check the asset values"});
+}
+
+TEST_F(CliTest, ThreadsBeyondTheLimitAreRefused) {
+  for (const char* command : {"eval", "train", "optimize"}) {
+    const Outcome r = run({command, "--task", "knob", "--threads", "100000"});
+    EXPECT_TRUE(r.exited) << command;
+    EXPECT_EQ(r.status, 2) << command;
+    EXPECT_EQ(r.out, "") << command;
+    EXPECT_NE(r.err.find("--threads"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("256"), std::string::npos) << r.err;
+  }
+}
+
+TEST_F(CliTest, TraceToAFullDeviceFailsCleanly) {
+  expect_one_line_error(run({"run", "--task", "knob", "--seconds", "1", "--trace", "/dev/full"}),
+                        {"/dev/full", "write failed"});
+}
+
+TEST_F(CliTest, TraceIntoAMissingFolderFailsBeforeRunning) {
+  const std::string path = (scratch_ / "missing" / "trace.csv").string();
+  expect_one_line_error(run({"run", "--task", "knob", "--seconds", "1", "--trace", path}),
+                        {path, "cannot write"});
+}
+
 TEST_F(CliTest, NegativeObjectMass) {
   edit("tasks/knob.json", [](json& d) { d["object"]["mass"] = -0.1; });
   expect_one_line_error(run_on_copy(), {"knob.json", "object.mass"});

@@ -1,6 +1,7 @@
 #include "app/cli/cli_util.h"
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -32,9 +33,20 @@ Assets load_cli_assets(const std::string& dir, const std::string& task) {
   return load_assets(dir.empty() ? default_assets_dir() : dir, task);
 }
 
+CLI::Option* add_threads_option(CLI::App& cmd, int& threads, const std::string& help) {
+  return cmd.add_option("--threads", threads, help)->check(CLI::Range(1, kMaxThreads));
+}
+
 int resolve_threads(int requested) {
   return requested > 0 ? requested
                        : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+std::string format_duration(double seconds) {
+  char buf[32];
+  const long t = static_cast<long>(seconds + 0.5);
+  std::snprintf(buf, sizeof buf, "%ldh%02ldm%02lds", t / 3600, (t / 60) % 60, t % 60);
+  return buf;
 }
 
 std::string finger_name(int f) { return f == kPalm ? "palm" : kFingerNames[f]; }

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "engine/assets.h"
@@ -23,8 +24,18 @@ nlohmann::json to_json(const Contact& c);
 /// Assets of `task` from `dir`, or from the default assets folder when `dir` is empty.
 Assets load_cli_assets(const std::string& dir, const std::string& task);
 
+/// Most worker threads a command accepts: far above any core count we run on, and a bound on
+/// the memory (one simulation per thread) a mistyped value can claim.
+constexpr int kMaxThreads = 256;
+
+/// Adds `--threads` (1..kMaxThreads) writing to `threads`.
+CLI::Option* add_threads_option(CLI::App& cmd, int& threads, const std::string& help);
+
 /// `requested` worker threads, or every core when it is 0.
 int resolve_threads(int requested);
+
+/// A wall-clock duration as "1h02m03s".
+std::string format_duration(double seconds);
 
 /// Name of finger f or "palm".
 std::string finger_name(int f);

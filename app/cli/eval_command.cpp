@@ -121,8 +121,7 @@ void add_eval_command(CLI::App& app, std::function<int()>& action) {
   cmd->add_option("--seconds", opts->seconds, "Simulated seconds per goal (default: the task's)")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--sequential", opts->sequential, "Next goal on success without resetting");
-  cmd->add_option("--threads", opts->threads, "Episodes in parallel (default: all cores)")
-      ->check(CLI::PositiveNumber);
+  add_threads_option(*cmd, opts->threads, "Episodes in parallel (default: all cores)");
   cmd->add_flag("--json", opts->json, "Print one JSON object");
   add_refine_options(*cmd, opts->refine);
   cmd->add_option("--assets", opts->assets, "Assets folder; default: the shipped one");

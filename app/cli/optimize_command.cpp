@@ -134,8 +134,7 @@ void add_optimize_command(CLI::App& app, std::function<int()>& action) {
       app.add_subcommand("optimize", "Find one gait cycle with CMA-ES from the task's start state");
   cmd->add_option("--task", opts->task, "Task: " + registered_task_names())->capture_default_str();
   cmd->add_option("--seed", opts->seed, "CMA-ES seed")->capture_default_str();
-  cmd->add_option("--threads", opts->threads, "Worker threads (default: all cores)")
-      ->check(CLI::PositiveNumber);
+  add_threads_option(*cmd, opts->threads, "Worker threads (default: all cores)");
   cmd->add_option("--generations", opts->generations,
                   "Most CMA-ES generations (default: the task's)")
       ->check(CLI::PositiveNumber);

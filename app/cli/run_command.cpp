@@ -1,8 +1,12 @@
 #include "app/cli/run_command.h"
 
 #include <chrono>
+#include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
+
+#include <unistd.h>
 
 #include "app/cli/cli_util.h"
 #include "app/cli/goal_options.h"
@@ -96,18 +100,46 @@ int run(const RunOptions& o) {
     episode.set_targets(targets);
   }
 
+  // The trace streams to disk in chunks, so memory stays flat however long the run; the file
+  // appears only when the run completes.
+  std::optional<AtomicFileWriter> trace_file;
   std::string trace;
-  if (!o.trace.empty()) trace = trace_header();
+  if (!o.trace.empty()) {
+    trace_file.emplace(o.trace);
+    trace = trace_header();
+  }
+  constexpr size_t kTraceChunk = 1 << 20;
   const auto start = std::chrono::steady_clock::now();
   const int64_t steps = static_cast<int64_t>(std::llround(o.seconds / assets.world.dt));
+  // On a terminal a long run says how far it is every few seconds, as train does.
+  const bool show_progress = ::isatty(STDERR_FILENO) == 1;
+  auto next_progress = start + std::chrono::seconds(5);
   for (int64_t i = 0; i < steps; ++i) {
     episode.step();
-    if (!o.trace.empty()) append_trace_row(trace, episode);
+    if (show_progress && (i & 255) == 0 && std::chrono::steady_clock::now() >= next_progress) {
+      const double elapsed =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const double done = static_cast<double>(i + 1) / static_cast<double>(steps);
+      std::fprintf(stderr, "run: %.1f of %.1f simulated s (%.1f %%), %.1fx real time, ETA %s\n",
+                   episode.sim().time(), o.seconds, 100 * done, episode.sim().time() / elapsed,
+                   format_duration(elapsed * (1 - done) / done).c_str());
+      next_progress += std::chrono::seconds(5);
+    }
+    if (trace_file) {
+      append_trace_row(trace, episode);
+      if (trace.size() >= kTraceChunk) {
+        trace_file->append(trace);
+        trace.clear();
+      }
+    }
     if (o.cycles > 0 && episode.controller().cycles >= o.cycles) break;
   }
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!o.trace.empty()) write_file_atomically(o.trace, trace);
+  if (trace_file) {
+    trace_file->append(trace);
+    trace_file->commit();
+  }
 
   const Simulation& sim = episode.sim();
   const bool knob = assets.task->config().object_kind == ObjectKind::kHingedCylinder;

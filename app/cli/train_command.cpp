@@ -36,13 +36,6 @@ struct TrainOptions {
   int goals = 0;
 };
 
-std::string duration(double s) {
-  char buf[32];
-  const long t = static_cast<long>(s + 0.5);
-  std::snprintf(buf, sizeof buf, "%ldh%02ldm%02lds", t / 3600, (t / 60) % 60, t % 60);
-  return buf;
-}
-
 // Removes temporary files (OUT...tmp.<pid>) that a run killed while writing left behind.
 void clear_stale_temp_files(const std::string& out) {
   const std::filesystem::path out_path(out);
@@ -111,7 +104,7 @@ int aggregate(const TrainOptions& o) {
                     : last.reached ? "reached"
                                    : "not reached")
                 << "; " << run.states.size() << " labelled states, " << per_goal << " s/goal, ETA "
-                << duration(per_goal * left) << "\n";
+                << format_duration(per_goal * left) << "\n";
     }
   }
   PolicyFile file = aggregator.policy(run);
@@ -187,7 +180,7 @@ int train(const TrainOptions& o) {
       std::cerr << "sweep " << sweep + 1 << "/" << run.sweeps << ", state " << index + 1 << " of "
                 << of << " (" << run.entries.size() << " in S), mean value " << last.mean_value
                 << ", last error " << last.error_before << " -> " << last.error_after << ", "
-                << per_state << " s/state, ETA " << duration(per_state * left) << "\n";
+                << per_state << " s/state, ETA " << format_duration(per_state * left) << "\n";
     }
   }
   const double wall =
@@ -227,8 +220,7 @@ void add_train_command(CLI::App& app, std::function<int()>& action) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--sweeps", opts->sweeps, "Value-iteration sweeps (default: the task's)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--threads", opts->threads, "Worker threads (default: all cores)")
-      ->check(CLI::PositiveNumber);
+  add_threads_option(*cmd, opts->threads, "Worker threads (default: all cores)");
   cmd->add_option("--generations", opts->generations,
                   "CMA-ES generations per state (default: the task's)")
       ->check(CLI::PositiveNumber);
