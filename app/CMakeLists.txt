@@ -19,3 +19,15 @@ if(FINGERGAIT_VIEWER AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/viewer/CMakeLists.tx
   target_link_libraries(fingergait PRIVATE fg_viewer)
   target_compile_definitions(fingergait PRIVATE FINGERGAIT_HAVE_VIEWER)
 endif()
+target_compile_definitions(fingergait PRIVATE FINGERGAIT_VERSION="${PROJECT_VERSION}")
+
+# `cmake --install build --prefix P`: P/bin/fingergait finds P/share/fingergait/{assets,shaders}
+# from any working directory (engine/assets.cpp and viewer/resource_paths.cpp look there).
+include(GNUInstallDirs)
+install(TARGETS fingergait RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/fingergait/assets)
+if(TARGET fg_viewer)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/shaders/
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/fingergait/shaders)
+endif()

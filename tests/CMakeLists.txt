@@ -16,3 +16,8 @@ target_compile_definitions(train_cli_test PRIVATE FG_CLI_BINARY="$<TARGET_FILE:f
 fg_add_test(eval_cli_test SOURCES eval_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(eval_cli_test fingergait)
 target_compile_definitions(eval_cli_test PRIVATE FG_CLI_BINARY="$<TARGET_FILE:fingergait>")
+
+# The installed tree works on its own: assets, policies and shaders under share/fingergait.
+add_test(NAME install_test
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(install_test PROPERTIES TIMEOUT 300)

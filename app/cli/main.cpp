@@ -11,14 +11,36 @@
 #include "app/cli/run_command.h"
 #include "app/cli/train_command.h"
 #include "engine/asset_error.h"
+#include "engine/assets.h"
 
 #ifdef FINGERGAIT_HAVE_VIEWER
+#include "app/viewer/resource_paths.h"
 #include "app/viewer/view_command.h"
 #endif
+
+#ifndef FINGERGAIT_VERSION
+#define FINGERGAIT_VERSION "unknown"
+#endif
+
+namespace {
+
+// The version and the folders the binary resolved: what an installed copy actually reads.
+std::string version_text() {
+  std::string text =
+      std::string("fingergait ") + FINGERGAIT_VERSION + "\nassets: " + fg::default_assets_dir();
+#ifdef FINGERGAIT_HAVE_VIEWER
+  text += "\nshaders: " + fg::viewer::default_shaders_dir();
+#endif
+  return text;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"fingergait: a simulated hand that reaches goals by finger gaiting"};
   app.require_subcommand(0, 1);
+  app.set_version_flag("--version", version_text,
+                       "Print the version and the assets and shaders folders in use");
   std::function<int()> action;
   fg::cli::add_run_command(app, action);
   fg::cli::add_optimize_command(app, action);
