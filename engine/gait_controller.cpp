@@ -42,7 +42,7 @@ ControllerParams load_controller_params(const TaskConfig& task) {
   ControllerParams p;
   p.quality_target = task.quality_target;
   p.quality_floor = c.at("quality_floor").number_in(0, p.quality_target);
-  p.joint_speed_threshold = c.at("joint_speed_threshold").positive();
+  p.joint_speed_threshold = c.at("joint_speed_threshold").number_in(1e-3, 100);
   p.max_phase_time = c.at("max_phase_time").number_in(0.017, 10);
   p.min_phase_time = c.at("min_phase_time").number_in(0, p.max_phase_time);
   // Optional: the knob's shipped file predates it and its policy is hashed with the file.

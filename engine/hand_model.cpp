@@ -21,9 +21,9 @@ constexpr double kLimitBound = 3.1;
 
 SegmentSpec read_segment(const JsonReader& r) {
   SegmentSpec s;
-  s.length = r.at("length").positive();
-  s.radius = r.at("radius").positive();
-  s.mass = r.at("mass").positive();
+  s.length = r.at("length").number_in(0.005, 0.2);
+  s.radius = r.at("radius").number_in(0.002, 0.05);
+  s.mass = r.at("mass").number_in(1e-4, 1);
   if (2 * s.radius >= s.length) r.at("radius").fail("expected radius < length / 2");
   return s;
 }
@@ -36,8 +36,8 @@ JointSpec read_joint(const JsonReader& r, const std::string& expected_name) {
   j.lower = r.at("lower").number_in(-kLimitBound, kLimitBound);
   j.upper = r.at("upper").number_in(-kLimitBound, kLimitBound);
   if (!(j.lower < j.upper)) r.at("upper").fail("expected upper > lower");
-  j.stiffness = r.at("stiffness").positive();
-  j.damping = r.at("damping").positive();
+  j.stiffness = r.at("stiffness").number_in(0.01, 100);
+  j.damping = r.at("damping").number_in(1e-4, 10);
   return j;
 }
 
@@ -86,11 +86,7 @@ HandModel load_hand_model(const std::string& file) {
   if (root.at("format").string() != "fingergait-hand/1") {
     root.at("format").fail("expected \"fingergait-hand/1\"");
   }
-  h.palm_half_extents = root.at("palm").at("half_extents").vector3();
-  for (int k = 0; k < 3; ++k) {
-    if (!(h.palm_half_extents[k] > 0))
-      root.at("palm").at("half_extents").at(k).fail("expected a positive number");
-  }
+  h.palm_half_extents = root.at("palm").at("half_extents").vector3_in(0.005, 0.2);
   h.friction = root.at("friction").number_in(0, 10);
   h.back_contact_cos = root.at("back_contact_cos").number_in(-1, 1);
   h.self_collision = root.at("self_collision").boolean();
@@ -108,8 +104,8 @@ HandModel load_hand_model(const std::string& file) {
     if (spec.name != kFingerNames[f])
       fr.at("name").fail(std::string("expected \"") + kFingerNames[f] +
                          "\" (finger order is fixed)");
-    spec.base_position = fr.at("base_position").vector3();
-    spec.base_ypr = fr.at("base_ypr_deg").vector3() * (M_PI / 180.0);
+    spec.base_position = fr.at("base_position").vector3_in(-0.2, 0.2);
+    spec.base_ypr = fr.at("base_ypr_deg").vector3_in(-360, 360) * (M_PI / 180.0);
     const JsonReader segs = fr.at("segments");
     if (segs.array_size() != kSegmentsPerFinger)
       segs.fail("expected 3 segments, got " + std::to_string(segs.array_size()));

@@ -175,7 +175,8 @@ TEST_F(HandModelTest, ThreeJointsInAFinger) {
 
 TEST_F(HandModelTest, NegativeMass) {
   const std::string e = load_error([](json& d) { d["fingers"][0]["segments"][1]["mass"] = -0.01; });
-  EXPECT_EQ(e, file_ + ": fingers[0].segments[1].mass: expected a positive number, got -0.01");
+  EXPECT_EQ(e,
+            file_ + ": fingers[0].segments[1].mass: expected a number in [0.0001, 1], got -0.01");
 }
 
 TEST_F(HandModelTest, MissingField) {
@@ -227,7 +228,7 @@ TEST_F(HandModelTest, GeometryChecks) {
   EXPECT_EQ(load_error([](json& d) { d["fingers"][1]["segments"][2]["radius"] = 0.011; }),
             file_ + ": fingers[1].segments[2].radius: expected radius < length / 2");
   EXPECT_EQ(load_error([](json& d) { d["palm"]["half_extents"][2] = 0; }),
-            file_ + ": palm.half_extents[2]: expected a positive number");
+            file_ + ": palm.half_extents[2]: expected a number in [0.005, 0.2], got 0");
   EXPECT_EQ(load_error([](json& d) { d["fingers"][0]["segments"].erase(0); }),
             file_ + ": fingers[0].segments: expected 3 segments, got 2");
   EXPECT_EQ(load_error([](json& d) { d["format"] = "fingergait-hand/2"; }),

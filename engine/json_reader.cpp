@@ -100,6 +100,11 @@ long JsonReader::integer_in(long lo, long hi) const {
   return v;
 }
 
+Eigen::Vector3d JsonReader::vector3_in(double lo, double hi) const {
+  expect_array_size(3);
+  return Eigen::Vector3d(at(0).number_in(lo, hi), at(1).number_in(lo, hi), at(2).number_in(lo, hi));
+}
+
 bool JsonReader::boolean() const {
   if (!value_->is_boolean()) fail("expected true or false");
   return value_->get<bool>();

@@ -59,6 +59,8 @@ class JsonReader {
     const auto a = numbers<3>();
     return Eigen::Vector3d(a[0], a[1], a[2]);
   }
+  /// An array of exactly 3 finite numbers, each in [lo, hi].
+  Eigen::Vector3d vector3_in(double lo, double hi) const;
   /// An array of finite numbers of any length.
   std::vector<double> number_list() const;
 

@@ -155,6 +155,23 @@ TEST(JsonReader, ArraysOfNumbers) {
             "h.json: v[1]: expected a number, got null");
 }
 
+TEST(JsonReader, Vector3InChecksEveryComponentAndNamesIt) {
+  const JsonReader r(kDoc, "f.json");
+  EXPECT_EQ(r.at("v3").vector3_in(1, 3), Eigen::Vector3d(1, 2, 3));
+  EXPECT_EQ(error_of([&] { r.at("v3").vector3_in(0, 2); }),
+            "f.json: v3[2]: expected a number in [0, 2], got 3");
+  EXPECT_EQ(error_of([&] { r.at("v3").vector3_in(2, 5); }),
+            "f.json: v3[0]: expected a number in [2, 5], got 1");
+  const json other = json::parse(R"({"two": [0, 0], "huge": [1e308, 0, 0], "hole": [0, null, 0]})");
+  const JsonReader o(other, "g.json");
+  EXPECT_EQ(error_of([&] { o.at("two").vector3_in(-1, 1); }),
+            "g.json: two: expected an array of 3 numbers, got 2 elements");
+  EXPECT_EQ(error_of([&] { o.at("huge").vector3_in(-1, 1); }),
+            "g.json: huge[0]: expected a number in [-1, 1], got 1e+308");
+  EXPECT_EQ(error_of([&] { o.at("hole").vector3_in(-1, 1); }),
+            "g.json: hole[1]: expected a number, got null");
+}
+
 TEST(JsonReader, FailAtTheTopLevel) {
   const JsonReader r(kDoc, "f.json");
   EXPECT_EQ(error_of([&] { r.fail("expected something"); }),

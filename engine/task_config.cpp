@@ -7,7 +7,7 @@ namespace fg {
 namespace {
 
 Eigen::Vector3d unit_vec3(const JsonReader& r) {
-  const Eigen::Vector3d v = r.vector3();
+  const Eigen::Vector3d v = r.vector3_in(-10, 10);
   if (v.norm() < 1e-9) r.fail("expected a non-zero vector");
   return v.normalized();
 }
@@ -24,17 +24,17 @@ TaskConfig load_task_config(const std::string& file) {
   c.name = root.at("task").string();
 
   const JsonReader hand = root.at("hand");
-  const Eigen::Vector3d ypr = hand.at("ypr_deg").vector3() * (M_PI / 180.0);
+  const Eigen::Vector3d ypr = hand.at("ypr_deg").vector3_in(-360, 360) * (M_PI / 180.0);
   c.hand_to_world.linear() = (Eigen::AngleAxisd(ypr[0], Eigen::Vector3d::UnitZ()) *
                               Eigen::AngleAxisd(ypr[1], Eigen::Vector3d::UnitY()) *
                               Eigen::AngleAxisd(ypr[2], Eigen::Vector3d::UnitX()))
                                  .toRotationMatrix();
-  c.hand_to_world.translation() = hand.at("position").vector3();
+  c.hand_to_world.translation() = hand.at("position").vector3_in(-10, 10);
   c.start_pose = hand.at("start_pose").string();
 
   const JsonReader object = root.at("object");
   const std::string shape = object.at("shape").string();
-  c.object_position = object.at("position").vector3();
+  c.object_position = object.at("position").vector3_in(-0.3, 0.3);
   c.object_radius = object.at("radius").number_in(0.005, 0.2);
   c.object_mass = object.at("mass").number_in(1e-3, 10);
   c.object_friction = object.at("friction").number_in(0, 10);
@@ -58,13 +58,16 @@ TaskConfig load_task_config(const std::string& file) {
     const JsonReader goal = root.at("goal");
     c.goal_max_rotation = goal.at("max_rotation").number_in(0, M_PI);
     c.goal_max_offset = goal.at("max_offset").number_in(0, 0.1);
-    c.position_scale = goal.at("position_scale").positive();
-    const auto q = goal.at("default_quat").numbers<4>();
+    c.position_scale = goal.at("position_scale").number_in(0.1, 1000);
+    const JsonReader quat = goal.at("default_quat");
+    quat.expect_array_size(4);
+    std::array<double, 4> q{};
+    for (size_t i = 0; i < 4; ++i) q[i] = quat.at(i).number_in(-1, 1);
     const Eigen::Quaterniond rotation(q[0], q[1], q[2], q[3]);
     if (rotation.norm() < 1e-9)
       goal.at("default_quat").fail("expected a non-zero quaternion w, x, y, z");
     c.goal_default_rotation = rotation.normalized();
-    c.goal_default_offset = goal.at("default_pos").vector3();
+    c.goal_default_offset = goal.at("default_pos").vector3_in(-0.1, 0.1);
     const JsonReader controller = root.at("controller");
     c.goal_tolerance_rotation = controller.at("goal_tolerance_rotation").number_in(1e-6, M_PI);
     c.goal_tolerance_position = controller.at("goal_tolerance_position").number_in(1e-6, 0.1);
@@ -74,7 +77,7 @@ TaskConfig load_task_config(const std::string& file) {
   }
 
   const JsonReader grasp = root.at("grasp");
-  c.quality_target = grasp.at("quality_target").positive();
+  c.quality_target = grasp.at("quality_target").number_in(1e-3, 10);
   c.friction_cone_edges = static_cast<int>(grasp.at("friction_cone_edges").integer_in(3, 64));
   c.characteristic_length = grasp.at("characteristic_length").number_in(1e-3, 1);
   return c;

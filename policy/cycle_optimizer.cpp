@@ -9,7 +9,7 @@ OptimizerParams load_optimizer_params(const TaskConfig& task) {
   const JsonReader o = root.at("optimizer");
   OptimizerParams p;
   p.lambda = static_cast<int>(o.at("lambda").integer_in(4, 10000));
-  p.sigma = o.at("sigma").positive();
+  p.sigma = o.at("sigma").number_in(1e-6, 10);
   p.max_generations = static_cast<int>(o.at("max_generations").integer_in(1, 100000));
   p.stagnation_generations = static_cast<int>(o.at("stagnation_generations").integer_in(0, 100000));
   p.tol_fun = o.at("tol_fun").number_in(0, 1e6);

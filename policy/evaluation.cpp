@@ -20,8 +20,8 @@ EvalParams load_eval_params(const TaskConfig& task) {
   const JsonReader e = root.at("eval");
   EvalParams p;
   p.seconds = e.at("seconds").number_in(0.017, 3600);
-  p.success_rotation = e.at("success_rotation").positive();
-  p.success_position = e.at("success_position").positive();
+  p.success_rotation = e.at("success_rotation").number_in(1e-6, M_PI);
+  p.success_position = e.at("success_position").number_in(1e-6, 1);
   p.hold_seconds = e.at("hold_seconds").number_in(0, 60);
   return p;
 }

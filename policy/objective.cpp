@@ -24,7 +24,7 @@ ObjectiveParams load_objective_params(const TaskConfig& task) {
     if (!mask.at(f).raw().is_boolean()) mask.at(f).fail("expected true or false");
     p.participating[f] = mask.at(f).boolean();
   }
-  p.force_epsilon = o.at("force_epsilon").positive();
+  p.force_epsilon = o.at("force_epsilon").number_in(1e-6, 100);
   return p;
 }
 

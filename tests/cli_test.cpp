@@ -162,14 +162,62 @@ TEST_F(CliTest, ThreeJointsInAFinger) {
 
 TEST_F(CliTest, NegativeMass) {
   edit("hand.json", [](json& d) { d["fingers"][0]["segments"][1]["mass"] = -0.01; });
-  expect_one_line_error(run_on_copy(), {"hand.json", "fingers[0].segments[1].mass", "positive"});
+  expect_one_line_error(run_on_copy(),
+                        {"hand.json", "fingers[0].segments[1].mass", "expected a number in"});
 }
 
-// A segment mass that ODE cannot step with (the loader has no upper range yet) makes ODE fail
-// an internal assertion: one line and status 2 instead of SIGABRT.
-TEST_F(CliTest, MassThatMakesOdeFailExitsWithOneLine) {
-  edit("hand.json", [](json& d) { d["fingers"][0]["segments"][0]["mass"] = 1e-300; });
-  expect_one_line_error(run_on_copy(), {"ODE internal error", "check the asset values"});
+// Values that once made ODE fail an assertion, made `train` hang or gave meaningless output
+// are now refused at load by their physical range.
+TEST_F(CliTest, OutOfRangeHandValuesAreRefusedAtLoad) {
+  const std::vector<std::pair<std::function<void(json&)>, std::string>> cases = {
+      {[](json& d) { d["fingers"][0]["segments"][0]["mass"] = 1e308; },
+       "fingers[0].segments[0].mass"},
+      {[](json& d) { d["fingers"][0]["segments"][0]["mass"] = 1e-300; },
+       "fingers[0].segments[0].mass"},
+      {[](json& d) { d["fingers"][2]["segments"][1]["length"] = 1e308; },
+       "fingers[2].segments[1].length"},
+      {[](json& d) { d["palm"]["half_extents"][1] = 1e308; }, "palm.half_extents[1]"},
+      {[](json& d) { d["fingers"][1]["base_position"][0] = 1e308; }, "fingers[1].base_position[0]"},
+  };
+  const std::string original = read_text(assets_ / "hand.json");
+  for (const auto& [change, field] : cases) {
+    write_text(assets_ / "hand.json", original);
+    edit("hand.json", change);
+    expect_one_line_error(run_on_copy(), {"hand.json", field, "expected a number in"});
+  }
+}
+
+TEST_F(CliTest, OutOfRangeTaskValuesAreRefusedAtLoad) {
+  struct Case {
+    std::string task;
+    std::function<void(json&)> change;
+    std::string field;
+  };
+  const std::vector<Case> cases = {
+      {"knob", [](json& d) { d["object"]["position"][0] = 1e308; }, "object.position[0]"},
+      {"ball", [](json& d) { d["object"]["position"][2] = 1e308; }, "object.position[2]"},
+      {"knob", [](json& d) { d["hand"]["position"][1] = 1e308; }, "hand.position[1]"},
+      {"knob",
+       [](json& d) {
+         d["object"]["hinge_axis"] = {1e308, 0, 0};
+       },
+       "object.hinge_axis[0]"},
+      {"ball", [](json& d) { d["grasp"]["quality_target"] = 1e308; }, "grasp.quality_target"},
+  };
+  for (const Case& c : cases) {
+    const std::string file = "tasks/" + c.task + ".json";
+    fs::copy_file(kAssets + "/" + file, assets_ / file, fs::copy_options::overwrite_existing);
+    edit(file, c.change);
+    expect_one_line_error(run_on_copy(c.task), {c.task + ".json", c.field, "expected a number in"});
+  }
+}
+
+// `run` does not read the optimizer section: `optimize` does, before any rollout.
+TEST_F(CliTest, OutOfRangeOptimizerSigmaIsRefusedAtLoad) {
+  edit("tasks/knob.json", [](json& d) { d["optimizer"]["sigma"] = 1e308; });
+  expect_one_line_error(run({"optimize", "--assets", assets_.string(), "--task", "knob",
+                             "--generations", "1", "--threads", "1"}),
+                        {"knob.json", "optimizer.sigma", "expected a number in"});
 }
 
 TEST_F(CliTest, ThreadsBeyondTheLimitAreRefused) {
