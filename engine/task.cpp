@@ -129,9 +129,14 @@ Goal BallTask::default_goal() const {
   return g;
 }
 
+// The sphere is symmetric, so what a cycle must still do is the rotation from the goal to the
+// ball in the hand frame, theta thetabar^-1. The paper's thetabar^-1 theta is that rotation seen
+// from the goal's body frame: its axis turns with the goal, so two states that need the same roll
+// look up to 180 degrees apart to the k-NN once the ball has left its start orientation. Both have
+// the same angle, the goal error.
 ObjectState BallTask::relative_to_goal(const ObjectState& s, const Goal& g) const {
   ObjectState r = s;
-  r.orientation = (g.rotation.conjugate() * s.orientation).normalized();
+  r.orientation = (s.orientation * g.rotation.conjugate()).normalized();
   r.position = s.position - g.offset;
   return r;
 }

@@ -185,10 +185,26 @@ TEST(BallTask, RelativeToGoalComposesWithTheGoal) {
   g.rotation = about(0.3, Eigen::Vector3d(0, 0, 1));
   const ObjectState r = t.relative_to_goal(s, g);
   EXPECT_TRUE(r.position.isApprox(Eigen::Vector3d(0.006, 0, 0), 1e-12));
-  EXPECT_TRUE((g.rotation * r.orientation).isApprox(s.orientation, 1e-12));
+  EXPECT_TRUE((r.orientation * g.rotation).isApprox(s.orientation, 1e-12));
   // The relative state's distance to identity is the task's rotation error.
   EXPECT_NEAR(rotation_angle_between(Eigen::Quaterniond::Identity(), r.orientation),
               t.rotation_error(s, g), 1e-9);
+}
+
+TEST(BallTask, RelativeRotationIsTheSameForTheSameRollFromAnyGoal) {
+  // The same roll still to do (0.5 rad about x in the hand frame) towards two goals far apart.
+  const BallTask t = ball();
+  const Eigen::Quaterniond roll = about(0.5, Eigen::Vector3d(1, 0, 0));
+  for (const Eigen::Quaterniond& goal_rotation :
+       {Eigen::Quaterniond::Identity(), about(1.4, Eigen::Vector3d(0, 1, 1))}) {
+    Goal g;
+    g.rotation = goal_rotation;
+    ObjectState s;
+    s.orientation = roll.conjugate() * goal_rotation;
+    const ObjectState r = t.relative_to_goal(s, g);
+    EXPECT_TRUE(r.orientation.isApprox(roll.conjugate(), 1e-12) ||
+                r.orientation.isApprox(Eigen::Quaterniond(-roll.conjugate().coeffs()), 1e-12));
+  }
 }
 
 TEST(RegisteredTasks, KnobThenBall) {

@@ -37,6 +37,9 @@ AggregationParams load_aggregation_params(const TaskConfig& task) {
   p.goals_per_round = static_cast<int>(a.at("goals_per_round").integer_in(1, 100000));
   p.max_cycles = static_cast<int>(a.at("max_cycles").integer_in(1, 1000));
   p.min_goal_rotation = a.at("min_goal_rotation").number_in(0, M_PI);
+  if (a.has("k")) p.k = static_cast<int>(a.at("k").integer_in(1, kMaxNeighbours));
+  if (a.has("goals_per_episode"))
+    p.goals_per_episode = static_cast<int>(a.at("goals_per_episode").integer_in(1, 1000));
   const JsonReader t = a.at("teacher");
   p.teacher.generations = static_cast<int>(t.at("generations").integer_in(0, 10000));
   p.teacher.lambda = static_cast<int>(t.at("lambda").integer_in(4, 10000));
@@ -61,11 +64,20 @@ AggregationRun Aggregator::start(uint64_t seed) const {
   run.rounds = params_.rounds;
   run.teacher_rounds = params_.teacher_rounds;
   run.goals_per_round = params_.goals_per_round;
+  run.goals_per_episode = params_.goals_per_episode;
   return run;
 }
 
 PolicyFile Aggregator::policy(const AggregationRun& run) const {
   PolicyFile p = base_;
+  // A denser S can average more neighbours: k = 16 on 2127 ball states dropped 4 balls in 100
+  // stored-action episodes where k = 6 dropped 27.
+  if (params_.k > 0 && params_.k != base_.policy.k()) {
+    p.policy = KnnPolicy(params_.k);
+    for (int i = 0; i < base_.policy.size(); ++i)
+      p.policy.add(base_.policy.state(i), base_.policy.stored_value(i),
+                   base_.policy.stored_action(i));
+  }
   for (const AggregatedState& s : run.states) p.policy.add(s.feature, s.value, s.action);
   return p;
 }
@@ -77,11 +89,14 @@ void Aggregator::step(AggregationRun& run) {
   const LearningSetup& setup = refiner_.setup();
   const ObjectiveParams& w = setup.rollout.objective;
 
-  // The goal: redrawn until it is far enough from the start to need the hand.
+  // A goal is redrawn until it is far enough from where the ball is to need the hand.
   std::mt19937_64 rng(mix_seed(run.seed, run.round, run.next_goal, 999983));
-  Goal goal = task.sample_goal(rng);
-  while (task.rotation_error(ObjectState{}, goal) < params_.min_goal_rotation)
-    goal = task.sample_goal(rng);
+  auto draw_goal = [&](const ObjectState& from) {
+    Goal g = task.sample_goal(rng);
+    while (task.rotation_error(from, g) < params_.min_goal_rotation) g = task.sample_goal(rng);
+    return g;
+  };
+  const Goal first_goal = draw_goal(ObjectState{});
 
   // The student is the policy so far; it learns from every label at once.
   PolicyFile student = policy(run);
@@ -89,8 +104,9 @@ void Aggregator::step(AggregationRun& run) {
   AggregationRow row;
   row.round = run.round;
   row.goal = run.next_goal;
+  row.reached = true;
   int cycle = 0;
-  Episode episode(assets_, goal);
+  Episode episode(assets_, first_goal);
   episode.set_action_source([&](const Simulation& sim, const Goal& g) {
     const PolicyState feature = policy_state(sim, g);
     const ActionVector own = student.policy.action(feature);
@@ -119,20 +135,29 @@ void Aggregator::step(AggregationRun& run) {
 
   const double dt = episode.sim().dt();
   const int max_steps = static_cast<int>(std::lround(eval_.seconds / dt));
-  double inside_since = -1;
-  for (int i = 0; i < max_steps; ++i) {
-    episode.step();
-    if (episode.stats().dropped) break;
-    if (within_tolerance(task, eval_, episode.sim().object_state(), goal)) {
-      if (inside_since < 0) inside_since = episode.sim().time();
-      if (episode.sim().time() - inside_since >= eval_.hold_seconds - 1e-9) {
-        row.reached = true;
-        break;
+  for (int k = 0; k < params_.goals_per_episode && !episode.stats().dropped; ++k) {
+    // Later goals start from wherever the last one left the hand and the ball (the states a
+    // user who sets goals one after another puts the policy in).
+    const Goal goal = k == 0 ? first_goal : draw_goal(episode.sim().object_state());
+    if (k > 0) episode.set_goal(goal);
+    const int cycles_before = episode.controller().cycles;
+    bool reached = false;
+    double inside_since = -1;
+    for (int i = 0; i < max_steps; ++i) {
+      episode.step();
+      if (episode.stats().dropped) break;
+      if (within_tolerance(task, eval_, episode.sim().object_state(), goal)) {
+        if (inside_since < 0) inside_since = episode.sim().time();
+        if (episode.sim().time() - inside_since >= eval_.hold_seconds - 1e-9) {
+          reached = true;
+          break;
+        }
+      } else {
+        inside_since = -1;
       }
-    } else {
-      inside_since = -1;
+      if (episode.controller().cycles - cycles_before >= params_.max_cycles) break;
     }
-    if (episode.controller().cycles >= params_.max_cycles) break;
+    row.reached = row.reached && reached;
   }
   row.dropped = episode.stats().dropped;
   row.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -163,13 +188,14 @@ void save_aggregation_run(const std::string& path, const AggregationRun& run) {
   }
   char hash[17];
   std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(run.asset_hash));
-  const nlohmann::json doc = {{"format", "fingergait-aggregation/1"},
+  const nlohmann::json doc = {{"format", "fingergait-aggregation/2"},
                               {"task", run.task},
                               {"seed", run.seed},
                               {"asset_hash", hash},
                               {"rounds", run.rounds},
                               {"teacher_rounds", run.teacher_rounds},
                               {"goals_per_round", run.goals_per_round},
+                              {"goals_per_episode", run.goals_per_episode},
                               {"round", run.round},
                               {"next_goal", run.next_goal},
                               {"states", states},
@@ -180,8 +206,8 @@ void save_aggregation_run(const std::string& path, const AggregationRun& run) {
 AggregationRun load_aggregation_run(const std::string& path) {
   const nlohmann::json doc = JsonReader::parse_file(path);
   const JsonReader root(doc, path);
-  if (root.at("format").string() != "fingergait-aggregation/1")
-    root.at("format").fail("expected \"fingergait-aggregation/1\"");
+  if (root.at("format").string() != "fingergait-aggregation/2")
+    root.at("format").fail("expected \"fingergait-aggregation/2\"");
   AggregationRun run;
   run.task = root.at("task").string();
   if (!root.at("seed").raw().is_number_unsigned())
@@ -191,6 +217,7 @@ AggregationRun load_aggregation_run(const std::string& path) {
   run.rounds = static_cast<int>(root.at("rounds").integer_in(1, 1000));
   run.teacher_rounds = static_cast<int>(root.at("teacher_rounds").integer_in(0, 1000));
   run.goals_per_round = static_cast<int>(root.at("goals_per_round").integer_in(1, 100000));
+  run.goals_per_episode = static_cast<int>(root.at("goals_per_episode").integer_in(1, 1000));
   run.round = static_cast<int>(root.at("round").integer_in(0, run.rounds));
   run.next_goal = static_cast<int>(root.at("next_goal").integer_in(0, run.goals_per_round - 1));
   const JsonReader states = root.at("states");

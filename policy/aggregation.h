@@ -36,6 +36,11 @@ struct AggregationParams {
   double min_goal_rotation = 0.4;
   /// The teacher's search budget per label.
   RefineParams teacher;
+  /// Neighbours k of the aggregated policy and of the student (0: keep the base policy's).
+  int k = 0;
+  /// Goals one episode runs in a row without a reset, each from where the last one ended (as
+  /// `eval --sequential`); 1 = every episode starts from the start state.
+  int goals_per_episode = 1;
 };
 
 /// Reads the task's "aggregate" section; throws AssetError naming the file and field.
@@ -50,11 +55,12 @@ struct AggregatedState {
   bool doomed = false;
 };
 
-/// One goal's episode, for the log.
+/// One episode, for the log.
 struct AggregationRow {
   int round = 0;
   int goal = 0;
   int labels = 0;
+  /// Every goal of the episode was reached (and held).
   bool reached = false;
   bool dropped = false;
   double seconds = 0;
@@ -68,6 +74,7 @@ struct AggregationRun {
   int rounds = 1;
   int teacher_rounds = 1;
   int goals_per_round = 1;
+  int goals_per_episode = 1;
   int round = 0;
   int next_goal = 0;
   std::vector<AggregatedState> states;
@@ -84,7 +91,7 @@ class Aggregator {
 
   /// A new run drawing its goals from `seed`.
   AggregationRun start(uint64_t seed) const;
-  /// Runs the next goal's episode and adds its labels; no-op once finished.
+  /// Runs the next episode (goals_per_episode goals) and adds its labels; no-op once finished.
   void step(AggregationRun& run);
   /// The base policy's states followed by the aggregated ones.
   PolicyFile policy(const AggregationRun& run) const;

@@ -25,6 +25,7 @@ TEST(Aggregation, DoomedStateKeepsItsLowValueThroughSaveAndLoad) {
   run.asset_hash = 0x0123456789abcdefull;
   run.rounds = 2;
   run.goals_per_round = 3;
+  run.goals_per_episode = 4;
   run.round = 1;
   run.next_goal = 2;
   AggregatedState doomed;
@@ -51,6 +52,7 @@ TEST(Aggregation, DoomedStateKeepsItsLowValueThroughSaveAndLoad) {
   EXPECT_EQ(back.states[0].feature.q, doomed.feature.q);
   EXPECT_EQ(back.round, 1);
   EXPECT_EQ(back.next_goal, 2);
+  EXPECT_EQ(back.goals_per_episode, 4);
   EXPECT_EQ(back.asset_hash, run.asset_hash);
   ASSERT_EQ(back.log.size(), 1u);
   EXPECT_EQ(back.log[0].labels, 4);
@@ -81,6 +83,56 @@ TEST(Aggregation, OneGoalAddsLabelledStatesIndependentOfThreads) {
     EXPECT_EQ(runs[0].states[i].action, runs[1].states[i].action);
     EXPECT_EQ(runs[0].states[i].value, runs[1].states[i].value);
   }
+}
+
+// An episode of two goals labels the cycles of both: the second goal starts where the first
+// left the ball, without a reset.
+TEST(Aggregation, AnEpisodeOfTwoGoalsLabelsCyclesOfBoth) {
+  const Assets assets = load_assets(FG_ASSETS_DIR, "ball");
+  const PolicyFile base = load_policy_file(shipped_policy_path(assets), assets);
+  AggregationParams params;
+  params.rounds = 1;
+  params.teacher_rounds = 0;
+  params.goals_per_round = 1;
+  params.max_cycles = 1;
+  params.teacher.generations = 1;
+  params.teacher.lambda = 6;
+  std::vector<size_t> labels;
+  for (int goals : {1, 2}) {
+    params.goals_per_episode = goals;
+    Aggregator aggregator(assets, base, params, 2);
+    AggregationRun run = aggregator.start(5);
+    aggregator.step(run);
+    ASSERT_TRUE(run.finished());
+    ASSERT_FALSE(run.log[0].dropped);
+    EXPECT_EQ(run.goals_per_episode, goals);
+    labels.push_back(run.states.size());
+  }
+  // One completed cycle per goal (max_cycles 1). The step that ends a cycle already starts the
+  // next one and labels it, so one goal leaves 2 labels and a second goal one cycle more.
+  EXPECT_EQ(labels[0], 2u);
+  EXPECT_EQ(labels[1], 3u);
+}
+
+TEST(Aggregation, PolicyTakesTheSectionsNeighbourCountAndKeepsEveryState) {
+  const Assets assets = load_assets(FG_ASSETS_DIR, "ball");
+  const PolicyFile base = load_policy_file(shipped_policy_path(assets), assets);
+  AggregationParams params;
+  params.k = base.policy.k() == 3 ? 4 : 3;
+  Aggregator aggregator(assets, base, params, 1);
+  AggregationRun run = aggregator.start(3);
+  AggregatedState extra;
+  extra.value = -2;
+  extra.action.setConstant(0.5);
+  run.states.push_back(extra);
+  const PolicyFile p = aggregator.policy(run);
+  EXPECT_EQ(p.policy.k(), params.k);
+  ASSERT_EQ(p.policy.size(), base.policy.size() + 1);
+  for (int i = 0; i < base.policy.size(); ++i) {
+    EXPECT_EQ(p.policy.stored_action(i), base.policy.stored_action(i));
+    EXPECT_EQ(p.policy.stored_value(i), base.policy.stored_value(i));
+  }
+  EXPECT_EQ(p.policy.stored_value(base.policy.size()), -2);
 }
 
 TEST(Aggregation, BadSectionNamesTheField) {

@@ -1,6 +1,7 @@
 #include "policy/knn_policy.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -26,10 +27,16 @@ Neighbours KnnPolicy::neighbours(const PolicyState& s) const {
   Neighbours n;
   std::array<double, kMaxNeighbours> dist{};
   // Insertion into a sorted list of at most k: ties keep the lower index (deterministic).
+  // Every term of d is >= 0, so a state whose rotation or joint term alone reaches the k-th
+  // distance cannot enter, and skipping it changes nothing. The rotation angle 2 acos|q_a . q_b|
+  // reaches kth exactly when |q_a . q_b| <= cos(kth / 2): one dot product instead of the acos
+  // (with a 1e-12 margin, so rounding never skips a state that would enter).
+  double min_rotation_dot = -1;
   for (int i = 0; i < size(); ++i) {
-    // Every term of d is >= 0, so a state whose joint term alone reaches the k-th distance
-    // cannot enter: skipping it before the rotation term (the costly part) changes nothing.
-    if (n.count == k_ && (s.q - states_[i].q).norm() >= dist[n.count - 1]) continue;
+    if (n.count == k_) {
+      if (std::abs(s.rotation.dot(states_[i].rotation)) < min_rotation_dot) continue;
+      if ((s.q - states_[i].q).norm() >= dist[n.count - 1]) continue;
+    }
     const double d = state_distance(s, states_[i]);
     if (n.count == k_ && d >= dist[n.count - 1]) continue;
     int pos = n.count < k_ ? n.count++ : n.count - 1;
@@ -40,6 +47,10 @@ Neighbours KnnPolicy::neighbours(const PolicyState& s) const {
     }
     dist[pos] = d;
     n.index[pos] = i;
+    if (n.count == k_) {
+      const double kth = dist[n.count - 1];
+      min_rotation_dot = kth < M_PI ? std::cos(kth / 2) - 1e-12 : -1;
+    }
   }
   if (n.count == 0) return n;
   if (dist[0] == 0) {

@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <random>
+#include <vector>
+
 namespace fg {
 namespace {
 
@@ -67,6 +71,35 @@ TEST(KnnPolicy, PicksTheKNearest) {
   EXPECT_EQ(n.index[0], 7);
   EXPECT_EQ(n.index[1], 8);
   EXPECT_EQ(n.index[2], 6);
+}
+
+// The pruned search returns exactly what sorting every distance does, on ball-like states
+// (random joints, rotations and offsets), for several k.
+TEST(KnnPolicy, PrunedSearchEqualsASortOfEveryDistance) {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> normal(0, 1);
+  auto random_state = [&] {
+    PolicyState s;
+    for (int j = 0; j < kNumJoints; ++j) s.q[j] = 0.2 * normal(rng);
+    s.rotation =
+        Eigen::Quaterniond(normal(rng), normal(rng), normal(rng), normal(rng)).normalized();
+    s.position = 0.3 * Eigen::Vector3d(normal(rng), normal(rng), normal(rng));
+    return s;
+  };
+  for (int k : {1, 6, 16}) {
+    KnnPolicy p(k);
+    for (int i = 0; i < 500; ++i) p.add(random_state(), 0, constant_action(0));
+    for (int trial = 0; trial < 50; ++trial) {
+      const PolicyState query = random_state();
+      std::vector<std::pair<double, int>> all;
+      for (int i = 0; i < p.size(); ++i) all.emplace_back(state_distance(query, p.state(i)), i);
+      std::sort(all.begin(), all.end());
+      const Neighbours n = p.neighbours(query);
+      ASSERT_EQ(n.count, k);
+      for (int j = 0; j < k; ++j)
+        EXPECT_EQ(n.index[j], all[j].second) << "k " << k << " rank " << j;
+    }
+  }
 }
 
 TEST(StateDistance, QuaternionPartIsTheRotationAngle) {

@@ -14,7 +14,7 @@ namespace fg {
 
 namespace {
 
-constexpr const char* kFormat = "fingergait-policy/1";
+constexpr const char* kFormat = "fingergait-policy/2";
 
 std::string hex(uint64_t v) {
   std::ostringstream os;
@@ -116,6 +116,7 @@ PolicyFile load_policy_file(const std::string& path, const Assets& assets) {
   const JsonReader root(doc, path);
   if (!root.raw().is_object()) root.fail("expected a JSON object");
   const std::string format = root.at("format").string();
+  // Format 1 stored the ball's rotation in the goal's frame (see BallTask::relative_to_goal).
   if (format != kFormat)
     root.at("format").fail(std::string("expected \"") + kFormat + "\", got \"" + format +
                            "\" (retrain with `fingergait train`)");

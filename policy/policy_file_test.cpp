@@ -84,7 +84,7 @@ TEST_F(PolicyFileTest, TruncatedFileIsRefused) {
 TEST_F(PolicyFileTest, WrongVersionIsRefused) {
   save_policy_file(path("p.json"), file);
   std::string text = read(path("p.json"));
-  text.replace(text.find("fingergait-policy/1"), 19, "fingergait-policy/9");
+  text.replace(text.find("fingergait-policy/2"), 19, "fingergait-policy/9");
   write(path("v.json"), text);
   const std::string e = load_error(path("v.json"));
   EXPECT_NE(e.find("format"), std::string::npos) << e;

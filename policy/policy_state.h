@@ -13,8 +13,9 @@
 namespace fg {
 
 /// Goal-relative policy state. Knob: `angle` = phi - phibar (not wrapped: a dial two turns
-/// away is not at its goal). Ball: `rotation` = thetabar^-1 theta and `position` =
-/// position_scale * (x - xbar), hand frame.
+/// away is not at its goal). Ball: `rotation` = theta thetabar^-1 (the hand-frame rotation from
+/// the goal to the ball; the paper's thetabar^-1 theta turns with the goal, see BallTask) and
+/// `position` = position_scale * (x - xbar), hand frame.
 struct PolicyState {
   JointVector q = JointVector::Zero();
   double angle = 0;

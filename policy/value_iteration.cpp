@@ -45,7 +45,7 @@ LearningParams load_learning_params(const TaskConfig& task) {
   LearningParams p;
   p.gamma = l.at("gamma").number_in(0, 1);
   p.alpha = l.at("alpha").number_in(0, 1);
-  p.novelty_threshold = l.at("novelty_threshold").positive();
+  p.novelty_threshold = l.at("novelty_threshold").number_in(1e-6, 100);
   p.max_states = static_cast<int>(l.at("max_states").integer_in(1, 100000));
   p.bootstrap_states = static_cast<int>(l.at("bootstrap_states").integer_in(1, 100000));
   p.sweeps = static_cast<int>(l.at("sweeps").integer_in(1, 1000));
@@ -261,7 +261,7 @@ void save_training_run(const std::string& path, const TrainingRun& run) {
   }
   char hash[17];
   std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(run.asset_hash));
-  const nlohmann::json doc = {{"format", "fingergait-training/1"},
+  const nlohmann::json doc = {{"format", "fingergait-training/2"},
                               {"task", run.task},
                               {"seed", run.seed},
                               {"sweeps", run.sweeps},
@@ -277,8 +277,8 @@ void save_training_run(const std::string& path, const TrainingRun& run) {
 TrainingRun load_training_run(const std::string& path) {
   const nlohmann::json doc = JsonReader::parse_file(path);
   const JsonReader root(doc, path);
-  if (root.at("format").string() != "fingergait-training/1")
-    root.at("format").fail("expected \"fingergait-training/1\"");
+  if (root.at("format").string() != "fingergait-training/2")
+    root.at("format").fail("expected \"fingergait-training/2\"");
   TrainingRun run;
   run.task = root.at("task").string();
   if (!root.at("seed").raw().is_number_unsigned())

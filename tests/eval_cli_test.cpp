@@ -71,7 +71,7 @@ TEST(EvalCli, BallResultsAreConsistent) {
 }
 
 // The shipped ball policy with the task's pipelined planner (budgeted, deterministic) rolls the
-// ball to goals 50, 84 and 70 degrees away in two or more cycles each (goals of `eval --goals
+// ball to goals 50, 72 and 78 degrees away in two or more cycles each (goals of `eval --goals
 // 100 --seed 1`; all three are reached, the bar is lower to catch regressions, not to measure).
 TEST(EvalCli, ShippedBallPolicyRollsTheBallToGoalsOverSeveralCycles) {
   const fs::path dir = fs::temp_directory_path() / ("fg_ball_goals_" + std::to_string(getpid()));
@@ -80,9 +80,9 @@ TEST(EvalCli, ShippedBallPolicyRollsTheBallToGoalsOverSeveralCycles) {
   std::ofstream(goals)
       << R"({"pos": [-0.0016266294128208614, -0.005567326520132075, 0.005793039390129671], "quat": [0.9061007759874142, 0.34463799301998455, 0.2170565868524521, 0.11442235632133603]})"
       << "\n"
-      << R"({"pos": [0.004576767446520198, 0.0010157322278472524, -0.00011377435908923373], "quat": [0.744716836082551, -0.034001691050002565, -0.027665437040510655, 0.665939443684103]})"
+      << R"({"pos": [-0.004279163692936378, -0.004601209916810392, -0.0005081238862887316], "quat": [0.8075203491269709, -0.1327833182711288, 0.49309954405131917, -0.29518183513072815]})"
       << "\n"
-      << R"({"pos": [0.007592358419309018, 0.002783335905666304, 0.003635326398197225], "quat": [0.82120263667196, 0.3215831524768851, 0.3921949780955534, -0.2615217098496368]})"
+      << R"({"pos": [0.004358800757127163, -0.0017951553108841933, -0.004246830851033983], "quat": [0.7771312084653084, 0.5140912432218266, 0.14302556420857682, 0.33364796785639883]})"
       << "\n";
   const Outcome o = run("eval --task ball --goals-file " + goals + " --json");
   fs::remove_all(dir);
@@ -95,21 +95,21 @@ TEST(EvalCli, ShippedBallPolicyRollsTheBallToGoalsOverSeveralCycles) {
   EXPECT_GE(j["summary"]["mean_cycles"].get<double>(), 2.0);
 }
 
-// The shipped ball policy replays its own stored actions (no search at all) to goals 57-85
-// degrees away in two to eight cycles each, without a drop: four goals of `eval --goals 100
+// The shipped ball policy replays its own stored actions (no search at all) to goals 57-78
+// degrees away in four to thirteen cycles each, without a drop: four goals of `eval --goals 100
 // --seed 1 --refine 0` that it reaches there. Replay is deterministic, so all four must hold.
 TEST(EvalCli, ShippedBallPolicyReachesFarGoalsFromItsStoredActions) {
   const fs::path dir = fs::temp_directory_path() / ("fg_ball_stored_" + std::to_string(getpid()));
   fs::create_directories(dir);
   const std::string goals = (dir / "goals.jsonl").string();
   std::ofstream(goals)
-      << R"({"pos": [0.0014243340926478232, -0.0070728348534713015, 0.005337553685789902], "quat": [0.8799332050046872, -0.349111356384848, 0.32161830408404124, -0.020012047656747446]})"
+      << R"({"pos": [-0.004279163692936378, -0.004601209916810392, -0.0005081238862887316], "quat": [0.8075203491269709, -0.1327833182711288, 0.49309954405131917, -0.29518183513072815]})"
       << "\n"
-      << R"({"pos": [-0.00037426221343730195, -0.006565449421258507, -0.00610725159825494], "quat": [0.8700097256832077, -0.17454850386414253, 0.32278747031782457, 0.3292782197796244]})"
+      << R"({"pos": [0.007592358419309018, 0.002783335905666304, 0.003635326398197225], "quat": [0.82120263667196, 0.3215831524768851, 0.3921949780955534, -0.2615217098496368]})"
       << "\n"
-      << R"({"pos": [0.001167484420095095, 0.0018807417747590982, -0.007045046041110829], "quat": [0.7385453179228662, -0.5959646760640145, 0.3089544999663908, 0.06264212008420675]})"
+      << R"({"pos": [0.004358800757127163, -0.0017951553108841933, -0.004246830851033983], "quat": [0.7771312084653084, 0.5140912432218266, 0.14302556420857682, 0.33364796785639883]})"
       << "\n"
-      << R"({"pos": [-0.00026206914996940834, -0.00546735796880717, -0.0024964540930426217], "quat": [0.8221119381570513, -0.33313397888523577, 0.15001466631304494, -0.4366340723566287]})"
+      << R"({"pos": [-0.005819182440772572, -0.000199623429793232, 0.0016136516173497185], "quat": [0.8768355555342886, 0.4025382649806347, -0.26251954233959823, -0.014347252944854455]})"
       << "\n";
   const Outcome o = run("eval --task ball --goals-file " + goals + " --refine 0 --json");
   fs::remove_all(dir);

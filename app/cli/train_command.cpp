@@ -34,6 +34,7 @@ struct TrainOptions {
   int rounds = 0;
   int teacher_rounds = -1;
   int goals = 0;
+  int goals_per_episode = 0;
 };
 
 // Removes temporary files (OUT...tmp.<pid>) that a run killed while writing left behind.
@@ -58,6 +59,7 @@ int aggregate(const TrainOptions& o) {
   if (o.rounds > 0) params.rounds = o.rounds;
   if (o.teacher_rounds >= 0) params.teacher_rounds = o.teacher_rounds;
   if (o.goals > 0) params.goals_per_round = o.goals;
+  if (o.goals_per_episode > 0) params.goals_per_episode = o.goals_per_episode;
   const int threads = resolve_threads(o.threads);
   const std::string checkpoint = o.out + ".checkpoint.json";
   const std::string log = o.out + ".aggregation.csv";
@@ -70,7 +72,8 @@ int aggregate(const TrainOptions& o) {
     if (run.task != assets.task->name() || run.seed != o.seed ||
         run.asset_hash != asset_hash(assets) || run.rounds != params.rounds ||
         run.teacher_rounds != params.teacher_rounds ||
-        run.goals_per_round != params.goals_per_round) {
+        run.goals_per_round != params.goals_per_round ||
+        run.goals_per_episode != params.goals_per_episode) {
       throw std::invalid_argument(checkpoint +
                                   ": was started with another task, seed, assets or aggregate "
                                   "section; remove it or drop --resume");
@@ -119,6 +122,7 @@ int aggregate(const TrainOptions& o) {
                                            {"rounds", run.rounds},
                                            {"teacher_rounds", run.teacher_rounds},
                                            {"goals_per_round", run.goals_per_round},
+                                           {"goals_per_episode", run.goals_per_episode},
                                            {"labels", labels},
                                            {"threads", threads},
                                            {"seconds", total_seconds}});
@@ -238,6 +242,10 @@ void add_train_command(CLI::App& app, std::function<int()>& action) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--goals", opts->goals, "With --aggregate: goals per round (default: the task's)")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--goals-per-episode", opts->goals_per_episode,
+                  "With --aggregate: goals an episode runs in a row, each from where the last "
+                  "ended (default: the task's, else 1)")
+      ->check(CLI::Range(1, 1000));
   cmd->callback([opts, &action] { action = [opts] { return train(*opts); }; });
 }
 
