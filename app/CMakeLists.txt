@@ -5,11 +5,14 @@ add_library(fg_cli
   cli/goal_options.cpp
   cli/optimize_command.cpp
   cli/policy_option.cpp
+  cli/regress_command.cpp
   cli/run_command.cpp
   cli/train_command.cpp
 )
 target_include_directories(fg_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fg_cli PUBLIC fg_engine fg_policy CLI11::CLI11 nlohmann_json::nlohmann_json)
+# regress --junit writes its XML with tinyxml2.
+target_link_libraries(fg_cli PRIVATE PkgConfig::TINYXML2)
 
 add_executable(fingergait cli/main.cpp)
 target_link_libraries(fingergait PRIVATE fg_cli)

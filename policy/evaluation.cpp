@@ -10,6 +10,7 @@
 #include "engine/asset_error.h"
 #include "engine/episode.h"
 #include "engine/json_reader.h"
+#include "engine/snapshot.h"
 #include "policy/policy_controller.h"
 #include "policy/policy_driver.h"
 
@@ -59,6 +60,7 @@ GoalResult run_goal(const Assets& assets, const ActionSource& source, const Goal
   r.final_position_error = task.position_error(s, goal);
   r.nan_resets = episode.sim().warnings().nan_resets;
   r.simulated_seconds = episode.sim().time();
+  r.state_hash = snapshot_hash(episode.sim().save());
   return r;
 }
 
@@ -143,6 +145,7 @@ std::vector<GoalResult> evaluate_sequential(const Assets& assets, const PolicyFi
     r.final_position_error = task.position_error(s, goal);
     r.nan_resets = episode.sim().warnings().nan_resets;
     r.simulated_seconds = episode.sim().time() - start;
+    r.state_hash = snapshot_hash(episode.sim().save());
     if (driver.planner()) {
       const PlannerStats now = driver.planner()->stats();
       r.planner = now;
@@ -179,6 +182,17 @@ EvalSummary summarize(const std::vector<GoalResult>& results) {
   s.p90_time_to_goal = percentile(times, 0.9);
   s.mean_cycles = cycles / results.size();
   return s;
+}
+
+uint64_t combined_state_hash(const std::vector<GoalResult>& results) {
+  uint64_t h = 1469598103934665603ull;  // FNV-1a offset basis and prime, as snapshot_hash
+  for (const GoalResult& r : results) {
+    for (int byte = 0; byte < 8; ++byte) {
+      h ^= (r.state_hash >> (8 * byte)) & 0xffu;
+      h *= 1099511628211ull;
+    }
+  }
+  return h;
 }
 
 std::vector<Goal> load_goals_file(const std::string& path, const Task& task) {

@@ -2,6 +2,7 @@
 // Measuring a policy on many goals (`fingergait eval`): success means the object is within the
 // task's tolerance at the end of the episode (and the ball is still in the hand).
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,9 @@ struct GoalResult {
   double simulated_seconds = 0;
   /// With refinement on: what the pipelined planner did during this goal.
   PlannerStats planner;
+  /// snapshot_hash (engine/snapshot.h) of the simulation when this goal ended: a fingerprint
+  /// of the physics, the same for any thread count.
+  uint64_t state_hash = 0;
 };
 
 /// Summary over goals.
@@ -79,6 +83,10 @@ std::vector<GoalResult> evaluate_sequential(const Assets& assets, const PolicyFi
 /// Success rate (over all goals and over those not met at the start), time-to-goal
 /// percentiles over successes, mean cycles and drops.
 EvalSummary summarize(const std::vector<GoalResult>& results);
+
+/// One fingerprint of a whole evaluation: 64-bit FNV-1a over the goals' state_hash values in
+/// goal order, each as 8 bytes least significant first.
+uint64_t combined_state_hash(const std::vector<GoalResult>& results);
 
 /// Reads a goals file: one JSON object per line, {"angle": a} (knob) or {"quat": [w,x,y,z],
 /// "pos": [x,y,z]} (ball); each goal checked against the task's range. Throws AssetError

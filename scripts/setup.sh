@@ -11,7 +11,7 @@ case "$mode" in demo|test|build) ;; *) echo "usage: scripts/setup.sh [demo|test|
 
 packages=(cmake make g++ pkg-config libode-dev libeigen3-dev libcli11-dev nlohmann-json3-dev
           libgtest-dev libbenchmark-dev libglfw3-dev libimgui-dev libstb-dev libepoxy-dev
-          xvfb xauth libgl1-mesa-dri ffmpeg)
+          xvfb xauth libgl1-mesa-dri ffmpeg libtinyxml2-dev python3-matplotlib)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -21,3 +21,26 @@ target_compile_definitions(eval_cli_test PRIVATE FG_CLI_BINARY="$<TARGET_FILE:fi
 add_test(NAME install_test
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(install_test PROPERTIES TIMEOUT 300)
+
+# regress (exit codes, table, JUnit, --update) and the state_hash fingerprint.
+fg_add_test(regress_cli_test SOURCES regress_cli_test.cpp
+            LIBS nlohmann_json::nlohmann_json PkgConfig::TINYXML2)
+add_dependencies(regress_cli_test fingergait)
+target_compile_definitions(regress_cli_test PRIVATE
+  FG_CLI_BINARY="$<TARGET_FILE:fingergait>"
+  FG_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+
+# The project's own regression suite (tests/regression/suite.json), as a CI job would run it.
+add_test(NAME regression_suite
+         COMMAND fingergait regress ${CMAKE_CURRENT_SOURCE_DIR}/regression/suite.json --threads 2
+                 --junit ${CMAKE_CURRENT_BINARY_DIR}/regression-junit.xml
+                 --json ${CMAKE_CURRENT_BINARY_DIR}/regression-results.json)
+set_tests_properties(regression_suite PROPERTIES TIMEOUT 120)
+
+# scripts/report.py on a small eval: the page names only PNGs that exist and decode. Debian's
+# python3-matplotlib serves the system interpreter, not one earlier on PATH.
+set(FG_PYTHON3 /usr/bin/python3 CACHE FILEPATH "Python 3 with matplotlib, for scripts/report.py")
+add_test(NAME report_test
+         COMMAND ${FG_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/report_test.py $<TARGET_FILE:fingergait>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(report_test PROPERTIES TIMEOUT 120)

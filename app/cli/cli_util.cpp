@@ -49,6 +49,12 @@ std::string format_duration(double seconds) {
   return buf;
 }
 
+std::string hash_hex(uint64_t hash) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(hash));
+  return buf;
+}
+
 std::string finger_name(int f) { return f == kPalm ? "palm" : kFingerNames[f]; }
 
 nlohmann::json to_json(const Contact& c) {

@@ -2,6 +2,7 @@
 // Small helpers shared by the CLI subcommands: turning engine values into JSON, loading
 // assets, thread counts.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,9 @@ int resolve_threads(int requested);
 
 /// A wall-clock duration as "1h02m03s".
 std::string format_duration(double seconds);
+
+/// A 64-bit hash as 16 lowercase hex digits (how JSON reports give state_hash).
+std::string hash_hex(uint64_t hash);
 
 /// Name of finger f or "palm".
 std::string finger_name(int f);

@@ -29,7 +29,8 @@ struct EvalOptions {
   RefineOptions refine;
 };
 
-int evaluate(const EvalOptions& o) {
+// Prints the outcome, or with `report_out` stores the `--json` report there instead.
+int evaluate(const EvalOptions& o, nlohmann::json* report_out = nullptr) {
   const Assets assets = load_cli_assets(o.assets, o.task);
   const PolicyFile policy = load_policy_or_shipped(o.policy, assets);
   EvalParams params = load_eval_params(assets.task->config());
@@ -62,7 +63,8 @@ int evaluate(const EvalOptions& o) {
                         {"met_at_start", r.met_at_start},
                         {"rotation_error", r.final_rotation_error},
                         {"position_error", r.final_position_error},
-                        {"nan_resets", r.nan_resets}});
+                        {"nan_resets", r.nan_resets},
+                        {"state_hash", hash_hex(r.state_hash)}});
   }
   nlohmann::json summary = {{"goals", results.size()},
                             {"success_rate", s.success_rate},
@@ -74,7 +76,8 @@ int evaluate(const EvalOptions& o) {
                             {"success_rate_nontrivial", s.success_rate_nontrivial},
                             {"episode_seconds", params.seconds},
                             {"wall_seconds", wall},
-                            {"episodes_per_second", results.size() / std::max(wall, 1e-9)}};
+                            {"episodes_per_second", results.size() / std::max(wall, 1e-9)},
+                            {"state_hash", hash_hex(combined_state_hash(results))}};
   if (o.sequential) summary["consecutive_successes"] = s.consecutive_successes;
   if (refining(refine)) {
     summary["refine"] = refine_json(refine);
@@ -86,12 +89,14 @@ int evaluate(const EvalOptions& o) {
     summary["simulated_seconds"] = simulated;
     summary["wall_per_simulated_second"] = wall / std::max(simulated, 1e-9);
   }
+  nlohmann::json report = {
+      {"task", assets.task->name()}, {"goals", per_goal}, {"summary", summary}};
+  if (report_out) {
+    *report_out = std::move(report);
+    return 0;
+  }
   if (o.json) {
-    std::cout << nlohmann::json{{"task", assets.task->name()},
-                                {"goals", per_goal},
-                                {"summary", summary}}
-                     .dump()
-              << "\n";
+    std::cout << report.dump() << "\n";
     return 0;
   }
   std::cout << assets.task->name() << ": " << s.success_rate * 100 << "% of " << results.size()
@@ -106,10 +111,9 @@ int evaluate(const EvalOptions& o) {
   return 0;
 }
 
-}  // namespace
-
-void add_eval_command(CLI::App& app, std::function<int()>& action) {
-  auto opts = std::make_shared<EvalOptions>();
+// Declares `eval` and its options on `app`, filled into `opts`; `parsed` runs once they check.
+void define_eval_command(CLI::App& app, const std::shared_ptr<EvalOptions>& opts,
+                         std::function<void()> parsed) {
   CLI::App* cmd = app.add_subcommand("eval", "Measure a policy on many goals");
   cmd->add_option("--task", opts->task, "Task")->capture_default_str();
   cmd->add_option("--policy", opts->policy, "Policy file (default: the task's shipped policy)");
@@ -125,11 +129,33 @@ void add_eval_command(CLI::App& app, std::function<int()>& action) {
   cmd->add_flag("--json", opts->json, "Print one JSON object");
   add_refine_options(*cmd, opts->refine);
   cmd->add_option("--assets", opts->assets, "Assets folder; default: the shipped one");
-  cmd->callback([opts, &action, goals, file] {
+  cmd->callback([goals, file, parsed = std::move(parsed)] {
     if (goals->count() == 0 && file->count() == 0)
       throw CLI::ValidationError("eval", "give --goals N or --goals-file FILE");
-    action = [opts] { return evaluate(*opts); };
+    parsed();
   });
+}
+
+}  // namespace
+
+void add_eval_command(CLI::App& app, std::function<int()>& action) {
+  auto opts = std::make_shared<EvalOptions>();
+  define_eval_command(app, opts, [opts, &action] { action = [opts] { return evaluate(*opts); }; });
+}
+
+std::function<nlohmann::json()> parse_eval_arguments(const std::vector<std::string>& args) {
+  CLI::App app;
+  app.require_subcommand(1);
+  auto opts = std::make_shared<EvalOptions>();
+  define_eval_command(app, opts, [] {});
+  std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 parses from the back
+  reversed.push_back("eval");
+  app.parse(reversed);
+  return [opts] {
+    nlohmann::json report;
+    evaluate(*opts, &report);
+    return report;
+  };
 }
 
 }  // namespace fg::cli

@@ -14,6 +14,7 @@
 #include "engine/assets.h"
 #include "engine/episode.h"
 #include "engine/file_util.h"
+#include "engine/snapshot.h"
 #include "policy/action_file.h"
 #include "policy/policy_controller.h"
 #include "policy/policy_driver.h"
@@ -162,6 +163,7 @@ int run(const RunOptions& o) {
       {"finger_forces", forces},
       {"dropped", episode.stats().dropped},
       {"cycles", episode.controller().cycles},
+      {"state_hash", hash_hex(snapshot_hash(sim.save()))},
       {"warnings",
        {{"nan_resets", sim.warnings().nan_resets},
         {"solver_messages", sim.warnings().solver_messages}}},
