@@ -18,6 +18,17 @@ std::string temp_path(const std::string& name) {
       .string();
 }
 
+// One round of one episode of at most `max_cycles` cycles, each labelled by a tiny search.
+AggregationParams one_goal_params(int max_cycles) {
+  AggregationParams params;
+  params.rounds = 1;
+  params.goals_per_round = 1;
+  params.max_cycles = max_cycles;
+  params.teacher.generations = 1;
+  params.teacher.lambda = 6;
+  return params;
+}
+
 TEST(Aggregation, DoomedStateKeepsItsLowValueThroughSaveAndLoad) {
   AggregationRun run;
   run.task = "ball";
@@ -61,12 +72,7 @@ TEST(Aggregation, DoomedStateKeepsItsLowValueThroughSaveAndLoad) {
 TEST(Aggregation, OneGoalAddsLabelledStatesIndependentOfThreads) {
   const Assets assets = load_assets(FG_ASSETS_DIR, "ball");
   const PolicyFile base = load_policy_file(shipped_policy_path(assets), assets);
-  AggregationParams params;
-  params.rounds = 1;
-  params.goals_per_round = 1;
-  params.max_cycles = 2;
-  params.teacher.generations = 1;
-  params.teacher.lambda = 6;
+  const AggregationParams params = one_goal_params(2);
   std::vector<AggregationRun> runs;
   for (int threads : {1, 2}) {
     Aggregator aggregator(assets, base, params, threads);
@@ -90,13 +96,8 @@ TEST(Aggregation, OneGoalAddsLabelledStatesIndependentOfThreads) {
 TEST(Aggregation, AnEpisodeOfTwoGoalsLabelsCyclesOfBoth) {
   const Assets assets = load_assets(FG_ASSETS_DIR, "ball");
   const PolicyFile base = load_policy_file(shipped_policy_path(assets), assets);
-  AggregationParams params;
-  params.rounds = 1;
+  AggregationParams params = one_goal_params(1);
   params.teacher_rounds = 0;
-  params.goals_per_round = 1;
-  params.max_cycles = 1;
-  params.teacher.generations = 1;
-  params.teacher.lambda = 6;
   std::vector<size_t> labels;
   for (int goals : {1, 2}) {
     params.goals_per_episode = goals;

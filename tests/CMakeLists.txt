@@ -16,6 +16,7 @@ target_compile_definitions(train_cli_test PRIVATE FG_CLI_BINARY="$<TARGET_FILE:f
 fg_add_test(eval_cli_test SOURCES eval_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(eval_cli_test fingergait)
 target_compile_definitions(eval_cli_test PRIVATE FG_CLI_BINARY="$<TARGET_FILE:fingergait>")
+target_include_directories(eval_cli_test PRIVATE ${PROJECT_SOURCE_DIR})
 
 # The installed tree works on its own: assets, policies and shaders under share/fingergait.
 add_test(NAME install_test
@@ -26,6 +27,7 @@ set_tests_properties(install_test PROPERTIES TIMEOUT 300)
 fg_add_test(regress_cli_test SOURCES regress_cli_test.cpp
             LIBS nlohmann_json::nlohmann_json PkgConfig::TINYXML2)
 add_dependencies(regress_cli_test fingergait)
+target_include_directories(regress_cli_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(regress_cli_test PRIVATE
   FG_CLI_BINARY="$<TARGET_FILE:fingergait>"
   FG_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")

@@ -9,26 +9,15 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/cli_runner.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int status = -1;
-  std::string out;
-};
+using fg::test::Outcome;
 
-Outcome run(const std::string& args) {
-  Outcome o;
-  FILE* p = popen((std::string(FG_CLI_BINARY) + " " + args + " 2>/dev/null").c_str(), "r");
-  if (!p) return o;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) o.out.append(buf, n);
-  const int status = pclose(p);
-  o.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return o;
-}
+Outcome run(const std::string& args) { return fg::test::run_fingergait(args, "2>/dev/null"); }
 
 TEST(EvalCli, ShippedKnobPolicyReachesMostGoals) {
   const Outcome o = run("eval --task knob --goals 12 --seed 7 --json");

@@ -16,26 +16,17 @@
 #include <tinyxml2.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/cli_runner.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int status = -1;
-  std::string out;
-};
+using fg::test::Outcome;
 
 // Runs the binary with `args`; `streams` picks what is captured ("2>&1", "2>/dev/null", ...).
 Outcome run(const std::string& args, const std::string& streams = "2>&1") {
-  Outcome o;
-  FILE* p = popen((std::string(FG_CLI_BINARY) + " " + args + " " + streams).c_str(), "r");
-  if (!p) return o;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) o.out.append(buf, n);
-  const int status = pclose(p);
-  o.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return o;
+  return fg::test::run_fingergait(args, streams);
 }
 
 std::string read_file(const fs::path& path) {
