@@ -11,6 +11,7 @@ add_library(fg_engine
   hand_model.cpp
   json_reader.cpp
   ode_runtime.cpp
+  perturbation.cpp
   pd_control.cpp
   pose_library.cpp
   simulation.cpp

@@ -505,6 +505,14 @@ ObjectState Simulation::object_state() const {
   return s;
 }
 
+void Simulation::push_object(const Eigen::Vector3d& impulse, const Eigen::Vector3d& offset) {
+  const Eigen::Matrix3d R = hand_to_world().linear();
+  const Eigen::Vector3d force = R * impulse / world_config_.dt;
+  const Eigen::Vector3d at = vec(dBodyGetPosition(impl_->object)) + R * offset;
+  // ODE accumulates forces until the next dWorldStep and clears them after it.
+  dBodyAddForceAtPos(impl_->object, force.x(), force.y(), force.z(), at.x(), at.y(), at.z());
+}
+
 double Simulation::grasp_quality() const {
   thread_local std::vector<GraspContact> gc;
   gc.clear();

@@ -64,6 +64,9 @@ class Simulation {
   JointVector joint_velocities() const;
   /// Object state in the hand frame relative to its start.
   ObjectState object_state() const;
+  /// Pushes the object during the next step: `impulse` (N·s, hand frame) at `offset` (m, hand
+  /// frame) from its centre, as a force of impulse / dt for that one step.
+  void push_object(const Eigen::Vector3d& impulse, const Eigen::Vector3d& offset);
   /// Hand–object contacts of the last step, sorted by finger, segment, then point.
   const std::vector<Contact>& contacts() const { return contacts_; }
   /// Grasp quality Q (paper §4.2.1) of the last step's hand–object contacts.

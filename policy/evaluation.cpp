@@ -34,9 +34,15 @@ bool within_tolerance(const Task& task, const EvalParams& p, const ObjectState& 
 
 namespace {
 
+// Goal i's pushes come from its own stream, whatever ran before it or on which thread.
+uint64_t goal_perturb_seed(const EvalParams& p, size_t goal_index) {
+  return p.perturb_seed * 0x9E3779B97F4A7C15ull + goal_index;
+}
+
 GoalResult run_goal(const Assets& assets, const ActionSource& source, const Goal& goal,
-                    const EvalParams& p) {
+                    const EvalParams& p, uint64_t perturb_seed) {
   Episode episode(assets, goal);
+  Perturber perturber(p.perturb, perturb_seed, assets.task->config().object_radius);
   episode.set_action_source(source);
   const Task& task = *assets.task;
   GoalResult r;
@@ -46,6 +52,7 @@ GoalResult run_goal(const Assets& assets, const ActionSource& source, const Goal
   bool inside = false;
   // A dropped ball stays dropped: the episode's outcome is known.
   for (int i = 0; i < steps && !episode.stats().dropped; ++i) {
+    perturber.before_step(episode.sim());
     episode.step();
     const bool now = within_tolerance(task, p, episode.sim().object_state(), goal);
     if (now && !inside) r.time_to_goal = episode.sim().time();
@@ -61,6 +68,7 @@ GoalResult run_goal(const Assets& assets, const ActionSource& source, const Goal
   r.nan_resets = episode.sim().warnings().nan_resets;
   r.simulated_seconds = episode.sim().time();
   r.state_hash = snapshot_hash(episode.sim().save());
+  r.pushes = perturber.pushes();
   return r;
 }
 
@@ -85,7 +93,8 @@ std::vector<GoalResult> evaluate_goals(const Assets& assets, const PolicyFile& p
       RefineParams goal_refine = refine;
       goal_refine.seed = refine.seed + i;
       PolicyDriver driver(assets, policy, goal_refine, PlannerClock::kBudgeted, threads);
-      results[i] = run_goal(assets, driver.source(), goals[i], params);
+      results[i] =
+          run_goal(assets, driver.source(), goals[i], params, goal_perturb_seed(params, i));
       results[i].planner = driver.planner()->stats();
     }
     return results;
@@ -94,7 +103,7 @@ std::vector<GoalResult> evaluate_goals(const Assets& assets, const PolicyFile& p
   std::atomic<size_t> next{0};
   auto work = [&] {
     for (size_t i; (i = next++) < goals.size();)
-      results[i] = run_goal(assets, source, goals[i], params);
+      results[i] = run_goal(assets, source, goals[i], params, goal_perturb_seed(params, i));
   };
   std::vector<std::thread> pool;
   for (int t = 1; t < threads; ++t) pool.emplace_back(work);
@@ -113,8 +122,11 @@ std::vector<GoalResult> evaluate_sequential(const Assets& assets, const PolicyFi
   episode.set_action_source(driver.source());
   const Task& task = *assets.task;
   const double dt = episode.sim().dt();
+  // One stream of pushes over the whole sequence, as a user's hand would give them.
+  Perturber perturber(p.perturb, goal_perturb_seed(p, 0), task.config().object_radius);
   PlannerStats before;
   for (const Goal& goal : goals) {
+    const int pushes_before = perturber.pushes();
     episode.set_goal(goal);
     driver.goal_changed(goal);
     GoalResult r;
@@ -125,6 +137,7 @@ std::vector<GoalResult> evaluate_sequential(const Assets& assets, const PolicyFi
     double inside_since = -1;
     const int steps = static_cast<int>(std::lround(p.seconds / dt));
     for (int i = 0; i < steps && !episode.stats().dropped; ++i) {
+      perturber.before_step(episode.sim());
       episode.step();
       if (within_tolerance(task, p, episode.sim().object_state(), goal)) {
         if (inside_since < 0) inside_since = episode.sim().time();
@@ -146,6 +159,7 @@ std::vector<GoalResult> evaluate_sequential(const Assets& assets, const PolicyFi
     r.nan_resets = episode.sim().warnings().nan_resets;
     r.simulated_seconds = episode.sim().time() - start;
     r.state_hash = snapshot_hash(episode.sim().save());
+    r.pushes = perturber.pushes() - pushes_before;
     if (driver.planner()) {
       const PlannerStats now = driver.planner()->stats();
       r.planner = now;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/assets.h"
+#include "engine/perturbation.h"
 #include "policy/cycle_planner.h"
 #include "policy/online_refinement.h"
 #include "policy/policy_file.h"
@@ -20,6 +21,10 @@ struct EvalParams {
   double success_position = 0.01;
   /// Sequential mode: a goal counts as reached after this long inside the tolerance.
   double hold_seconds = 0.5;
+  /// Random pushes on the object during every episode (none by default).
+  PerturbParams perturb;
+  /// Seed of the pushes; goal i's come from (perturb_seed, i).
+  uint64_t perturb_seed = 1;
 };
 
 /// Reads the "eval" section of a task file.
@@ -46,6 +51,8 @@ struct GoalResult {
   /// snapshot_hash (engine/snapshot.h) of the simulation when this goal ended: a fingerprint
   /// of the physics, the same for any thread count.
   uint64_t state_hash = 0;
+  /// Pushes the object received during this goal.
+  int pushes = 0;
 };
 
 /// Summary over goals.

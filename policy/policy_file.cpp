@@ -33,8 +33,8 @@ namespace {
 
 // Sections of a task file that say how a trained policy is used, measured or extended, not
 // what it was trained on: editing them must not invalidate the policy.
-constexpr std::array<const char*, 4> kUnhashedTaskSections = {"refine", "planner", "eval",
-                                                              "aggregate"};
+constexpr std::array<const char*, 5> kUnhashedTaskSections = {"refine", "planner", "eval",
+                                                              "aggregate", "perturb"};
 
 void hash_bytes(uint64_t& h, const std::string& bytes) {
   for (char c : bytes) {

@@ -111,6 +111,26 @@ TEST(EvalCli, ShippedBallPolicyReachesFarGoalsFromItsStoredActions) {
   EXPECT_GE(j["summary"]["mean_cycles"].get<double>(), 2.0);
 }
 
+// Pushed once a second on average (the knob task's "perturb" section), the shipped knob policy
+// still turns the dial to its goals; the pushes are counted and do not depend on the threads.
+TEST(EvalCli, PerturbedKnobEpisodesStillReachTheirGoals) {
+  nlohmann::json runs[2];
+  for (int threads : {1, 2}) {
+    const Outcome o = run("eval --task knob --goals 6 --seed 4 --perturb --json --threads " +
+                          std::to_string(threads));
+    ASSERT_EQ(o.status, 0) << o.out;
+    runs[threads - 1] = nlohmann::json::parse(o.out);
+  }
+  const auto& s = runs[0]["summary"];
+  EXPECT_GT(s["pushes"].get<int>(), 6);
+  EXPECT_GE(s["success_rate"].get<double>(), 5.0 / 6);
+  for (const auto& g : runs[0]["goals"]) EXPECT_TRUE(g.contains("pushes"));
+  EXPECT_EQ(s["state_hash"], runs[1]["summary"]["state_hash"]);
+  // Without --perturb nothing is pushed and nothing is reported.
+  const Outcome calm = run("eval --task knob --goals 2 --seed 4 --json");
+  EXPECT_FALSE(nlohmann::json::parse(calm.out)["summary"].contains("pushes"));
+}
+
 TEST(EvalCli, SequentialGoalsReportConsecutiveSuccesses) {
   const Outcome o = run("eval --task knob --goals 3 --seed 2 --sequential --json");
   ASSERT_EQ(o.status, 0) << o.out;

@@ -27,6 +27,9 @@ struct EvalOptions {
   bool json = false;
   std::string assets;
   RefineOptions refine;
+  bool perturb = false;
+  std::optional<double> perturb_rate;
+  std::optional<double> perturb_impulse;
 };
 
 // Prints the outcome, or with `report_out` stores the `--json` report there instead.
@@ -35,6 +38,17 @@ int evaluate(const EvalOptions& o, nlohmann::json* report_out = nullptr) {
   const PolicyFile policy = load_policy_or_shipped(o.policy, assets);
   EvalParams params = load_eval_params(assets.task->config());
   if (o.seconds > 0) params.seconds = o.seconds;
+  const bool perturbing = o.perturb || o.perturb_rate || o.perturb_impulse;
+  if (perturbing) {
+    params.perturb = load_perturb_params(assets.task->config());
+    if (o.perturb_rate) params.perturb.rate = *o.perturb_rate;
+    if (o.perturb_impulse) params.perturb.impulse = *o.perturb_impulse;
+    if (params.perturb.rate <= 0 || params.perturb.impulse <= 0)
+      throw std::invalid_argument(
+          "--perturb: the task has no \"perturb\" section with a positive rate and impulse; "
+          "give --perturb-rate and --perturb-impulse");
+    params.perturb_seed = o.seed.value_or(1);
+  }
   std::vector<Goal> goals;
   if (!o.goals_file.empty()) {
     goals = load_goals_file(o.goals_file, *assets.task);
@@ -65,6 +79,7 @@ int evaluate(const EvalOptions& o, nlohmann::json* report_out = nullptr) {
                         {"position_error", r.final_position_error},
                         {"nan_resets", r.nan_resets},
                         {"state_hash", hash_hex(r.state_hash)}});
+    if (perturbing) per_goal.back()["pushes"] = r.pushes;
   }
   nlohmann::json summary = {{"goals", results.size()},
                             {"success_rate", s.success_rate},
@@ -79,6 +94,12 @@ int evaluate(const EvalOptions& o, nlohmann::json* report_out = nullptr) {
                             {"episodes_per_second", results.size() / std::max(wall, 1e-9)},
                             {"state_hash", hash_hex(combined_state_hash(results))}};
   if (o.sequential) summary["consecutive_successes"] = s.consecutive_successes;
+  if (perturbing) {
+    int pushes = 0;
+    for (const GoalResult& r : results) pushes += r.pushes;
+    summary["pushes"] = pushes;
+    summary["perturb"] = {{"rate", params.perturb.rate}, {"impulse", params.perturb.impulse}};
+  }
   if (refining(refine)) {
     summary["refine"] = refine_json(refine);
     PlannerStats total;
@@ -129,6 +150,14 @@ void define_eval_command(CLI::App& app, const std::shared_ptr<EvalOptions>& opts
   cmd->add_flag("--json", opts->json, "Print one JSON object");
   add_refine_options(*cmd, opts->refine);
   cmd->add_option("--assets", opts->assets, "Assets folder; default: the shipped one");
+  cmd->add_flag("--perturb", opts->perturb,
+                "Push the object at random times (the task's \"perturb\" section)");
+  cmd->add_option("--perturb-rate", opts->perturb_rate,
+                  "Mean pushes per simulated second (implies --perturb)")
+      ->check(CLI::Range(0.0, 100.0));
+  cmd->add_option("--perturb-impulse", opts->perturb_impulse,
+                  "Size of each push in N*s (implies --perturb)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->callback([goals, file, parsed = std::move(parsed)] {
     if (goals->count() == 0 && file->count() == 0)
       throw CLI::ValidationError("eval", "give --goals N or --goals-file FILE");

@@ -58,6 +58,7 @@ const std::map<std::string, FieldKind>& summary_fields() {
       {"episodes_per_second", FieldKind::kNumber},
       {"state_hash", FieldKind::kHash},
       {"consecutive_successes", FieldKind::kCount},
+      {"pushes", FieldKind::kCount},
       {"simulated_seconds", FieldKind::kNumber},
       {"wall_per_simulated_second", FieldKind::kNumber},
       {"planner.cycles", FieldKind::kCount},
