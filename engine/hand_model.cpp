@@ -16,7 +16,8 @@ const std::array<const char*, kJointsPerFinger> kFingerJointSuffix = {"mcp_flex"
 const std::array<const char*, kJointsPerFinger> kThumbJointSuffix = {"cmc_flex", "cmc_abd", "mcp",
                                                                      "ip"};
 
-// Joint stops carry the PD controller (guide §3), and ODE needs them inside (-pi, pi).
+// Joint stops carry the PD controller (docs/engine-notes.md §2), and ODE needs them inside (-pi,
+// pi).
 constexpr double kLimitBound = 3.1;
 
 SegmentSpec read_segment(const JsonReader& r) {

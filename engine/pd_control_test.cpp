@@ -206,8 +206,8 @@ TEST(HingePd, OvershootsOnlyWhenUnderdamped) {
   EXPECT_LT(max_angle(kCases[1]), kTarget + 1e-9);
 }
 
-// Guide §3: stable at h = 17 ms for kp in [0.01, 30] N·m/rad with phalanx inertia 1e-7 kg·m²,
-// for damping ratios from the hand file's (kd = kp / 20) to a fixed small kd.
+// docs/engine-notes.md §2: stable at h = 17 ms for kp in [0.01, 30] N·m/rad with phalanx inertia
+// 1e-7 kg·m², for damping ratios from the hand file's (kd = kp / 20) to a fixed small kd.
 TEST(HingePd, StableAtDt17msWithPhalanxInertia) {
   const double h = 0.017, inertia = 1e-7;
   for (int k = 0; k <= 12; ++k) {

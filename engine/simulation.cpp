@@ -168,7 +168,7 @@ void Simulation::build() {
 
   m.world = dWorldCreate();
   // A threading object of its own: worlds sharing ODE's default one abort when stepped in
-  // parallel (guide §3).
+  // parallel (docs/engine-notes.md §2).
   m.threading = dThreadingAllocateSelfThreadedImplementation();
   dWorldSetStepThreadingImplementation(m.world, dThreadingImplementationGetFunctions(m.threading),
                                        m.threading);
@@ -187,7 +187,7 @@ void Simulation::build() {
   m.rolling_resistance = task_.config().rolling_resistance;
   m.spinning_resistance = task_.config().spinning_resistance;
 
-  // Implicit PD (paper Eq. 1) as a spring-damper on the joint stops (guide §3).
+  // Implicit PD (paper Eq. 1) as a spring-damper on the joint stops (docs/engine-notes.md §2).
   for (int i = 0; i < kNumJoints; ++i) {
     const StopParams p = implicit_pd_stop(hand_.joint(i).stiffness, hand_.joint(i).damping, h);
     m.stop_erp[i] = p.erp;

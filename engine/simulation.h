@@ -1,9 +1,9 @@
 #pragma once
 // One physical world: the hand (static palm, 15 capsule phalanges on universal and hinge
 // joints), the task's object, a floor, and ODE's dWorldStep. Joints track PD targets with the
-// implicit spring-damper of paper Eq. 1 (guide §3: both joint stops at the target with the
-// ERP/CFM of a spring-damper). Each Simulation owns its ODE world and threading object, so any
-// number can run in parallel, one per thread.
+// implicit spring-damper of paper Eq. 1 (docs/engine-notes.md §2: both joint stops at the target
+// with the ERP/CFM of a spring-damper). Each Simulation owns its ODE world and threading object, so
+// any number can run in parallel, one per thread.
 
 #include <cstdint>
 #include <memory>

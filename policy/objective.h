@@ -18,7 +18,7 @@ struct ObjectiveParams {
   double quality = 1;         // LQ: mean over actuation of max(0, Qbar - Q_t)
   double participation = 1;   // LP: per-step finger participation penalty, times dt
   double release_wrench = 1;  // Lw: net wrench on the object during release, times dt
-  double value = 1;           // LV = -V(s') (guide §2: the paper's sign, corrected)
+  double value = 1;           // LV = -V(s') (docs/engine-notes.md §1: the paper's sign, corrected)
   double effort = 1;          // Lg effort: ||K (qbar - q)||, times dt
   double back_contact = 1;    // Lg: contacts on the back of fingers, count times dt
   double drop = 1;            // a rollout that drops the object pays this once

@@ -1,6 +1,6 @@
 #pragma once
-// Keyboard shortcuts (guide §7): which key does what, and the list the F1 help shows. Pure
-// mapping from GLFW key codes, so it is tested without a window.
+// Keyboard shortcuts (docs/engine-notes.md §4): which key does what, and the list the F1 help
+// shows. Pure mapping from GLFW key codes, so it is tested without a window.
 
 #include <vector>
 

@@ -30,8 +30,8 @@ int run_view(ViewOptions o) {
   // names its task.
   if (o.use_policy && !o.policy.empty() && o.task.empty()) o.task = policy_task(o.policy);
   if (o.task.empty()) o.task = o.goal.implied_task();
-  // Headless machines must never reach GLFW (guide §4). A --policy and a goal are checked
-  // first (by run_viewer, which stops before GLFW without a display), so a bad one says so
+  // Headless machines must never reach GLFW (docs/engine-notes.md §3). A --policy and a goal are
+  // checked first (by run_viewer, which stops before GLFW without a display), so a bad one says so
   // anywhere.
   if (!o.use_policy && !o.goal.given() && !display_available()) return report_no_display();
   return run_viewer(o);
