@@ -1,10 +1,10 @@
 #!/bin/sh
-# The shipped ball policy's recipe: value iteration, then three dataset aggregations (README,
-# "Policies"). Every step is deterministic for its seed and resumable: run the script again
-# after a stop and it continues from the last finished step's output and the running step's
-# checkpoint. About 1 h 40 min on 2 cores.
+# The shipped ball policy's recipe: value iteration, then five dataset aggregations (README,
+# "Shipped policies"). Every step is deterministic for its seed and resumable: run the script
+# again after a stop and it continues from the last finished step's output and the running
+# step's checkpoint. About 70 min on 2 cores.
 #
-#   scripts/train_ball.sh [WORK_DIR] [THREADS]     # then: cp WORK_DIR/ball_dagger3.json assets/policies/ball.json
+#   scripts/train_ball.sh [WORK_DIR] [THREADS]     # then: cp WORK_DIR/ball_dagger5.json assets/policies/ball.json
 #
 # FINGERGAIT (the binary, default build/app/fingergait) and ASSETS (an assets folder, default
 # the shipped one) may be set in the environment.
