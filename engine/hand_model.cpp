@@ -45,6 +45,7 @@ JointSpec read_joint(const JsonReader& r, const std::string& expected_name) {
 }  // namespace
 
 std::string joint_name(int i) {
+  FG_ASSERT(i >= 0 && i < kNumJoints);
   const int f = i / kJointsPerFinger;
   const int j = i % kJointsPerFinger;
   return std::string(kFingerNames[f]) + "_" +

@@ -18,6 +18,8 @@
 
 #include <Eigen/Core>
 
+#include "engine/check.h"
+
 namespace fg {
 
 constexpr int kNumFingers = 5;
@@ -70,6 +72,7 @@ struct HandModel {
 
   /// The spec of joint i in the documented order.
   const JointSpec& joint(int i) const {
+    FG_ASSERT(i >= 0 && i < kNumJoints);
     return fingers[i / kJointsPerFinger].joints[i % kJointsPerFinger];
   }
   /// Lower joint limits.

@@ -8,7 +8,7 @@
 
 namespace fg {
 
-const char* StopReasonName(StopReason reason) {
+const char* stop_reason_name(StopReason reason) {
   switch (reason) {
     case StopReason::kNone:
       return "none";
@@ -34,7 +34,7 @@ const char* StopReasonName(StopReason reason) {
 
 namespace {
 
-CmaesParameters DefaultParameters(int n, int lambda_option) {
+CmaesParameters default_parameters(int n, int lambda_option) {
   CmaesParameters p;
   p.n = n;
   const double dn = n;
@@ -89,14 +89,14 @@ Cmaes::Cmaes(const Eigen::VectorXd& mean0, const CmaesOptions& options) : option
                                 std::to_string(options.lambda));
   }
   const int n = static_cast<int>(mean0.size());
-  params_ = DefaultParameters(n, options.lambda);
+  params_ = default_parameters(n, options.lambda);
 
   mean_ = mean0;
   sigma_ = options.sigma0;
-  C_ = Eigen::MatrixXd::Identity(n, n);
-  B_ = Eigen::MatrixXd::Identity(n, n);
-  D_ = Eigen::VectorXd::Ones(n);
-  inv_sqrt_C_ = Eigen::MatrixXd::Identity(n, n);
+  c_ = Eigen::MatrixXd::Identity(n, n);
+  b_ = Eigen::MatrixXd::Identity(n, n);
+  d_ = Eigen::VectorXd::Ones(n);
+  inv_sqrt_c_ = Eigen::MatrixXd::Identity(n, n);
   p_sigma_ = Eigen::VectorXd::Zero(n);
   p_c_ = Eigen::VectorXd::Zero(n);
   population_.assign(params_.lambda, Eigen::VectorXd::Zero(n));
@@ -108,7 +108,7 @@ Cmaes::Cmaes(const Eigen::VectorXd& mean0, const CmaesOptions& options) : option
 
 // Box-Muller on the raw 64-bit engine output: std::normal_distribution differs between standard
 // libraries, this does not (up to the platform's log/cos/sin).
-double Cmaes::NextNormal() {
+double Cmaes::next_normal() {
   if (has_spare_normal_) {
     has_spare_normal_ = false;
     return spare_normal_;
@@ -130,9 +130,9 @@ const std::vector<Eigen::VectorXd>& Cmaes::ask() {
   const int n = params_.n;
   Eigen::VectorXd z(n);
   for (int k = 0; k < params_.lambda; ++k) {
-    for (int i = 0; i < n; ++i) z[i] = NextNormal();  // Eq. 38.
-    steps_[k].noalias() = B_ * D_.cwiseProduct(z);    // Eq. 39.
-    population_[k] = mean_ + sigma_ * steps_[k];      // Eq. 40.
+    for (int i = 0; i < n; ++i) z[i] = next_normal();  // Eq. 38.
+    steps_[k].noalias() = b_ * d_.cwiseProduct(z);     // Eq. 39.
+    population_[k] = mean_ + sigma_ * steps_[k];       // Eq. 40.
   }
   pending_ = true;
   return population_;
@@ -175,7 +175,7 @@ void Cmaes::tell(const std::vector<double>& fitness) {
   // Eq. 43, with the C^(-1/2) of the distribution that generated this population.
   const double c_sigma = params_.c_sigma;
   p_sigma_ = (1 - c_sigma) * p_sigma_ +
-             std::sqrt(c_sigma * (2 - c_sigma) * params_.mu_eff) * (inv_sqrt_C_ * y_w);
+             std::sqrt(c_sigma * (2 - c_sigma) * params_.mu_eff) * (inv_sqrt_c_ * y_w);
   const double p_sigma_norm = p_sigma_.norm();
 
   // h_sigma stalls p_c while ||p_sigma|| is large, i.e. while sigma is still growing quickly, so
@@ -202,11 +202,11 @@ void Cmaes::tell(const std::vector<double>& fitness) {
     weighted_steps.col(i) = params_.weights[i] * steps_[order[i]];
   }
   Eigen::MatrixXd rank_mu = weighted_steps * selected_steps.transpose();
-  C_ = (1 + c_1 * delta_h - c_1 - c_mu) * C_ + c_1 * (p_c_ * p_c_.transpose()) + c_mu * rank_mu;
+  c_ = (1 + c_1 * delta_h - c_1 - c_mu) * c_ + c_1 * (p_c_ * p_c_.transpose()) + c_mu * rank_mu;
   // The product's rounding need not be symmetric; mirror the upper triangle so C stays exactly
   // symmetric (the eigensolver reads one triangle, and reset_covariance_block relies on it).
   for (int j = 0; j < n; ++j) {
-    for (int i = j + 1; i < n; ++i) C_(i, j) = C_(j, i);
+    for (int i = j + 1; i < n; ++i) c_(i, j) = c_(j, i);
   }
 
   // Eq. 44.
@@ -217,24 +217,24 @@ void Cmaes::tell(const std::vector<double>& fitness) {
   best_history_[(generation_ - 1) % params_.tol_fun_window] = generation_best;
 
   if (eigen_stale_ || generation_ - eigen_generation_ >= params_.eigen_interval) {
-    UpdateEigensystem();
+    update_eigensystem();
   }
-  UpdateStopReason(fitness);
+  update_stop_reason(fitness);
 }
 
-void Cmaes::UpdateEigensystem() {
+void Cmaes::update_eigensystem() {
   eigen_stale_ = false;
   eigen_generation_ = generation_;
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(C_);
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(c_);
   if (solver.info() != Eigen::Success || !solver.eigenvalues().allFinite() ||
       solver.eigenvalues().minCoeff() <= 0) {
     // Keep sampling from the last valid decomposition; the caller sees the stop.
     if (stop_reason_ == StopReason::kNone) stop_reason_ = StopReason::kNumerical;
     return;
   }
-  B_ = solver.eigenvectors();
-  D_ = solver.eigenvalues().cwiseSqrt();
-  inv_sqrt_C_ = B_ * D_.cwiseInverse().asDiagonal() * B_.transpose();
+  b_ = solver.eigenvectors();
+  d_ = solver.eigenvalues().cwiseSqrt();
+  inv_sqrt_c_ = b_ * d_.cwiseInverse().asDiagonal() * b_.transpose();
   const double condition = solver.eigenvalues().maxCoeff() / solver.eigenvalues().minCoeff();
   if (options_.max_condition > 0 && condition > options_.max_condition &&
       stop_reason_ == StopReason::kNone) {
@@ -242,7 +242,7 @@ void Cmaes::UpdateEigensystem() {
   }
 }
 
-void Cmaes::UpdateStopReason(const std::vector<double>& fitness) {
+void Cmaes::update_stop_reason(const std::vector<double>& fitness) {
   if (stop_reason_ != StopReason::kNone) return;
   const CmaesOptions& o = options_;
   if (best_f_ <= o.stop_fitness) {
@@ -277,7 +277,7 @@ void Cmaes::UpdateStopReason(const std::vector<double>& fitness) {
   }
   // TolX (Appendix B): both the distribution and the recent steps (p_c) are below tol_x.
   if (o.tol_x > 0) {
-    const double spread = C_.diagonal().cwiseSqrt().cwiseMax(p_c_.cwiseAbs()).maxCoeff();
+    const double spread = c_.diagonal().cwiseSqrt().cwiseMax(p_c_.cwiseAbs()).maxCoeff();
     if (sigma_ * spread < o.tol_x) {
       stop_reason_ = StopReason::kTolX;
       return;
@@ -306,8 +306,8 @@ void Cmaes::warm_start_covariance(const Eigen::MatrixXd& covariance) {
   if (check.info() != Eigen::Success || !(check.eigenvalues().minCoeff() > 0)) {
     throw std::invalid_argument("Cmaes::warm_start_covariance: matrix is not positive definite");
   }
-  C_ = c;
-  UpdateEigensystem();
+  c_ = c;
+  update_eigensystem();
 }
 
 void Cmaes::reset_covariance_block(const std::vector<int>& coordinates) {
@@ -321,17 +321,17 @@ void Cmaes::reset_covariance_block(const std::vector<int>& coordinates) {
   // p_sigma is left alone: it lives in the whitened space of the whole C, has no per-coordinate
   // meaning, and CSA forgets it within ~1/c_sigma generations anyway.
   for (int i : coordinates) {
-    C_.row(i).setZero();
-    C_.col(i).setZero();
+    c_.row(i).setZero();
+    c_.col(i).setZero();
   }
   for (int i : coordinates) {
-    C_(i, i) = 1;
+    c_(i, i) = 1;
     p_c_[i] = 0;
   }
   // A pending population was drawn from the old decomposition and tell() needs the matching
   // C^(-1/2), so the refresh then waits for the end of that tell().
   eigen_stale_ = true;
-  if (!pending_) UpdateEigensystem();
+  if (!pending_) update_eigensystem();
 }
 
 CmaesResult minimize(const std::function<double(const Eigen::VectorXd&)>& f,

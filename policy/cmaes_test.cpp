@@ -78,7 +78,7 @@ void CheckBenchmark(const char* name, const Objective& f, const Eigen::VectorXd&
   for (uint64_t seed = 1; seed <= 15; ++seed) {
     const CmaesResult r = RunToTarget(f, x0, seed, target);
     EXPECT_EQ(r.stop_reason, StopReason::kStopFitness)
-        << name << " seed " << seed << " stopped by " << StopReasonName(r.stop_reason)
+        << name << " seed " << seed << " stopped by " << stop_reason_name(r.stop_reason)
         << " at f = " << r.best_f;
     EXPECT_LE(r.best_f, target) << name << " seed " << seed;
     evaluations.push_back(r.evaluations);
@@ -436,8 +436,8 @@ TEST(CmaesStopTest, StagnationOnFlatProblem) {
 }
 
 TEST(CmaesStopTest, StopReasonNames) {
-  EXPECT_STREQ(StopReasonName(StopReason::kTolX), "tol_x");
-  EXPECT_STREQ(StopReasonName(StopReason::kNone), "none");
+  EXPECT_STREQ(stop_reason_name(StopReason::kTolX), "tol_x");
+  EXPECT_STREQ(stop_reason_name(StopReason::kNone), "none");
 }
 
 }  // namespace

@@ -19,6 +19,7 @@ int KnnPolicy::add(const PolicyState& s, double value, const ActionVector& actio
 }
 
 void KnnPolicy::update(int i, double value, const ActionVector& action) {
+  FG_ASSERT(i >= 0 && i < size());
   values_[i] = value;
   actions_[i] = action;
 }

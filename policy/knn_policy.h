@@ -7,6 +7,7 @@
 #include <array>
 #include <vector>
 
+#include "engine/check.h"
 #include "policy/policy_state.h"
 #include "policy/pose_basis.h"
 
@@ -43,9 +44,21 @@ class KnnPolicy {
   /// Interpolated value sum w_i V_i (0 for an empty policy).
   double value(const PolicyState& s) const;
 
-  const PolicyState& state(int i) const { return states_[i]; }
-  double stored_value(int i) const { return values_[i]; }
-  const ActionVector& stored_action(int i) const { return actions_[i]; }
+  /// Stored state i (0 <= i < size()).
+  const PolicyState& state(int i) const {
+    FG_ASSERT(i >= 0 && i < size());
+    return states_[i];
+  }
+  /// Stored value V_i.
+  double stored_value(int i) const {
+    FG_ASSERT(i >= 0 && i < size());
+    return values_[i];
+  }
+  /// Stored action a_i.
+  const ActionVector& stored_action(int i) const {
+    FG_ASSERT(i >= 0 && i < size());
+    return actions_[i];
+  }
   /// Overwrites the value and action of state i.
   void update(int i, double value, const ActionVector& action);
 

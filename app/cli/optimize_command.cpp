@@ -91,7 +91,7 @@ int optimize(const OptimizeOptions& o) {
       {"phases", phases},
       {"evaluations", best.evaluations},
       {"generations", best.generations},
-      {"stop_reason", StopReasonName(best.stop)},
+      {"stop_reason", stop_reason_name(best.stop)},
       {"threads", threads},
       {"seed", o.seed},
       {"wall_seconds", wall},
@@ -112,7 +112,7 @@ int optimize(const OptimizeOptions& o) {
   }
   std::cout << "optimized one " << assets.task->name() << " cycle: objective "
             << best.rollout.objective << " after " << best.evaluations << " evaluations ("
-            << best.generations << " generations, " << StopReasonName(best.stop) << ") in " << wall
+            << best.generations << " generations, " << stop_reason_name(best.stop) << ") in " << wall
             << " s on " << threads << " threads\n"
             << "task error " << best.rollout.error_before << " -> " << best.rollout.error_after
             << (best.rollout.dropped ? " (DROPPED)" : "") << "\n";
