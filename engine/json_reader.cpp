@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace fg {
@@ -92,10 +93,14 @@ double JsonReader::positive() const {
 
 long JsonReader::integer_in(long lo, long hi) const {
   if (!value_->is_number_integer()) fail("expected an integer");
-  const long v = value_->get<long>();
-  if (v < lo || v > hi) {
+  // nlohmann keeps integers above LONG_MAX unsigned; get<long> would wrap them to negatives.
+  const bool huge =
+      value_->is_number_unsigned() &&
+      value_->get<uint64_t>() > static_cast<uint64_t>(std::numeric_limits<long>::max());
+  const long v = huge ? 0 : value_->get<long>();
+  if (huge || v < lo || v > hi) {
     fail("expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
-         std::to_string(v));
+         (huge ? std::to_string(value_->get<uint64_t>()) : std::to_string(v)));
   }
   return v;
 }
@@ -113,6 +118,13 @@ bool JsonReader::boolean() const {
 std::string JsonReader::string() const {
   if (!value_->is_string()) fail("expected a string");
   return value_->get<std::string>();
+}
+
+uint64_t JsonReader::hex64() const {
+  const std::string s = string();
+  if (s.size() != 16 || s.find_first_not_of("0123456789abcdefABCDEF") != std::string::npos)
+    fail("expected 16 hexadecimal digits");
+  return std::stoull(s, nullptr, 16);
 }
 
 std::vector<double> JsonReader::number_list() const {

@@ -4,6 +4,7 @@
 // who wrote a bad file gets one line that tells them where to look.
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,8 @@ class JsonReader {
   bool boolean() const;
   /// A string.
   std::string string() const;
+  /// A string of exactly 16 hexadecimal digits (a hash as the program writes it), as a number.
+  uint64_t hex64() const;
   /// An array of exactly N finite numbers.
   template <size_t N>
   std::array<double, N> numbers() const {

@@ -141,6 +141,33 @@ TEST(JsonReader, IntegersBooleansStrings) {
   EXPECT_EQ(error_of([&] { r.at("i").string(); }), "f.json: i: expected a string");
 }
 
+// Found while writing tests/fuzz: an integer above LONG_MAX was read as a negative one.
+TEST(JsonReader, IntegersAboveLongMaxAreOutOfRangeWithTheirValue) {
+  const json d = json::parse(R"({"u": 18446744073709551615, "l": 9223372036854775808})");
+  const JsonReader r(d, "f.json");
+  EXPECT_EQ(error_of([&] { r.at("u").integer_in(-5, 16); }),
+            "f.json: u: expected an integer in [-5, 16], got 18446744073709551615");
+  EXPECT_EQ(error_of([&] { r.at("l").integer_in(std::numeric_limits<long>::min(), 0); }),
+            "f.json: l: expected an integer in [" +
+                std::to_string(std::numeric_limits<long>::min()) + ", 0], got 9223372036854775808");
+}
+
+// Found with tests/fuzz (checkpoint): a hash that was not hex threw std::invalid_argument.
+TEST(JsonReader, Hex64IsExactlySixteenHexDigits) {
+  const json d = json::parse(
+      R"({"ok": "84cdf202c4ae1264", "up": "FFFFFFFFFFFFFFFF", "short": "84cd",
+          "sign": "-000000000000001", "space": " 84cdf202c4ae126", "long": "84cdf202c4ae12640",
+          "word": "zz", "n": 12})");
+  const JsonReader r(d, "f.json");
+  EXPECT_EQ(r.at("ok").hex64(), 0x84cdf202c4ae1264ull);
+  EXPECT_EQ(r.at("up").hex64(), 0xffffffffffffffffull);
+  for (const char* bad : {"short", "sign", "space", "long", "word"}) {
+    EXPECT_EQ(error_of([&] { r.at(bad).hex64(); }),
+              std::string("f.json: ") + bad + ": expected 16 hexadecimal digits");
+  }
+  EXPECT_EQ(error_of([&] { r.at("n").hex64(); }), "f.json: n: expected a string");
+}
+
 TEST(JsonReader, ArraysOfNumbers) {
   const JsonReader r(kDoc, "f.json");
   EXPECT_EQ((r.at("v3").numbers<3>()), (std::array<double, 3>{1, 2, 3}));

@@ -1,6 +1,9 @@
 #include "engine/task_config.h"
 
+#include <sstream>
+
 #include "engine/json_reader.h"
+#include "engine/task.h"
 
 namespace fg {
 
@@ -68,6 +71,21 @@ TaskConfig load_task_config(const std::string& file) {
       goal.at("default_quat").fail("expected a non-zero quaternion w, x, y, z");
     c.goal_default_rotation = rotation.normalized();
     c.goal_default_offset = goal.at("default_pos").vector3_in(-0.1, 0.1);
+    // The default goal is a goal like any other: within the range, with BallTask::check_goal's
+    // tolerances, so a task that loads can always start on it.
+    std::ostringstream os;
+    const double angle =
+        rotation_angle_between(Eigen::Quaterniond::Identity(), c.goal_default_rotation);
+    if (angle > c.goal_max_rotation + 1e-9) {
+      os << "expected a rotation within max_rotation (" << c.goal_max_rotation << " rad), got "
+         << angle << " rad";
+      goal.at("default_quat").fail(os.str());
+    }
+    if (c.goal_default_offset.norm() > c.goal_max_offset + 1e-12) {
+      os << "expected an offset within max_offset (" << c.goal_max_offset << " m), got "
+         << c.goal_default_offset.norm() << " m";
+      goal.at("default_pos").fail(os.str());
+    }
     const JsonReader controller = root.at("controller");
     c.goal_tolerance_rotation = controller.at("goal_tolerance_rotation").number_in(1e-6, M_PI);
     c.goal_tolerance_position = controller.at("goal_tolerance_position").number_in(1e-6, 0.1);

@@ -272,6 +272,38 @@ TEST(TaskConfig, BadFieldsNameFileAndField) {
     EXPECT_EQ(std::string(e.what()),
               ball_file + ": object.rolling_resistance: expected a number in [0, 0.05], got 0.5");
   }
+  // Found with tests/fuzz (task): a default goal outside the goal range loaded, and every run
+  // without a goal then failed on it.
+  ball = JsonReader::parse_file(kAssets + "/tasks/ball.json");
+  ball["goal"]["default_quat"] = {0, 1, 0, 0};
+  std::ofstream(ball_file) << ball.dump();
+  try {
+    load_task_config(ball_file);
+    ADD_FAILURE() << "a default goal rotated by pi loaded with max_rotation pi/2";
+  } catch (const AssetError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              ball_file +
+                  ": goal.default_quat: expected a rotation within max_rotation (1.5708 rad), got "
+                  "3.14159 rad");
+  }
+  ball = JsonReader::parse_file(kAssets + "/tasks/ball.json");
+  ball["goal"]["default_pos"] = {0, 0.02, 0};
+  std::ofstream(ball_file) << ball.dump();
+  try {
+    load_task_config(ball_file);
+    ADD_FAILURE() << "a default offset of 2 cm loaded with max_offset 1 cm";
+  } catch (const AssetError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              ball_file +
+                  ": goal.default_pos: expected an offset within max_offset (0.01 m), got "
+                  "0.02 m");
+  }
+  ball = JsonReader::parse_file(kAssets + "/tasks/ball.json");
+  ball["goal"]["default_quat"] = {0.7071, 0.7071, 0, 0};
+  std::ofstream(ball_file) << ball.dump();
+  EXPECT_NEAR(rotation_angle_between(Eigen::Quaterniond::Identity(),
+                                     load_task_config(ball_file).goal_default_rotation),
+              M_PI / 2, 1e-9);  // the edge of the range loads
   ball = JsonReader::parse_file(kAssets + "/tasks/ball.json");
   ball["controller"].erase("goal_tolerance_position");
   std::ofstream(ball_file) << ball.dump();

@@ -285,7 +285,7 @@ TrainingRun load_training_run(const std::string& path) {
     root.at("seed").fail("expected an unsigned integer");
   run.seed = root.at("seed").raw().get<uint64_t>();
   run.sweeps = static_cast<int>(root.at("sweeps").integer_in(1, 1000));
-  run.asset_hash = std::stoull(root.at("asset_hash").string(), nullptr, 16);
+  run.asset_hash = root.at("asset_hash").hex64();
   run.sweep = static_cast<int>(root.at("sweep").integer_in(0, 1000));
   const JsonReader entries = root.at("entries");
   for (size_t i = 0; i < entries.array_size(); ++i) {

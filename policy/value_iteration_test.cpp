@@ -1,7 +1,14 @@
 // Value iteration on a tiny problem with a known optimum, and the training run's persistence.
 #include "policy/value_iteration.h"
 
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
+
 #include <gtest/gtest.h>
+
+#include "engine/json_reader.h"
 
 namespace fg {
 namespace {
@@ -55,6 +62,40 @@ TEST(ValueIteration, BellmanUpdateBlendsAfterTheFirstVisit) {
   EXPECT_DOUBLE_EQ(bellman_update(123.0, false, -1.0, -2.0, 0.5, 0.25), -2.0);
   // target = -1 + 0.5 * -2 = -2; blend 0.25 * -2 + 0.75 * -4 = -3.5.
   EXPECT_DOUBLE_EQ(bellman_update(-4.0, true, -1.0, -2.0, 0.5, 0.25), -3.5);
+}
+
+// Found with tests/fuzz (checkpoint): an asset_hash that was not hex threw std::invalid_argument
+// out of --resume instead of an AssetError, and "-1" or "12zz" were read as numbers.
+TEST(TrainingRun, SavedRunLoadsAndABadHashIsAnAssetError) {
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("fg_training_run_test_" + std::to_string(getpid()) + ".json"))
+                               .string();
+  TrainingRun run;
+  run.task = "knob";
+  run.seed = 3;
+  run.sweeps = 2;
+  run.asset_hash = 0x84cdf202c4ae1264ull;
+  run.entries.resize(2);
+  run.entries[1].visited = true;
+  run.sweep_size = 2;
+  run.next = 1;
+  save_training_run(path, run);
+  const TrainingRun back = load_training_run(path);
+  EXPECT_EQ(back.asset_hash, run.asset_hash);
+  EXPECT_EQ(back.entries.size(), 2u);
+  EXPECT_EQ(back.next, 1);
+  for (const char* bad : {"zz", "-1", "12zz", "84cdf202c4ae12640"}) {
+    nlohmann::json d = JsonReader::parse_file(path);
+    d["asset_hash"] = bad;
+    std::ofstream(path) << d.dump();
+    try {
+      load_training_run(path);
+      ADD_FAILURE() << bad << " loaded";
+    } catch (const AssetError& e) {
+      EXPECT_EQ(std::string(e.what()), path + ": asset_hash: expected 16 hexadecimal digits");
+    }
+  }
+  std::filesystem::remove(path);
 }
 
 }  // namespace
