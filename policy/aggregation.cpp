@@ -44,6 +44,7 @@ AggregationParams load_aggregation_params(const TaskConfig& task) {
   p.teacher.generations = static_cast<int>(t.at("generations").integer_in(0, 10000));
   p.teacher.lambda = static_cast<int>(t.at("lambda").integer_in(4, 10000));
   p.teacher.sigma = t.at("sigma").number_in(1e-6, 10);
+  if (t.has("jitter")) p.teacher.jitter = load_start_jitter(t.at("jitter"));
   return p;
 }
 

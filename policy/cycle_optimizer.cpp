@@ -24,6 +24,17 @@ CycleOptimum optimize_cycle(RolloutPool& pool, const PoseBasis& basis, const Han
                             const OptimizerParams& params, const RolloutSettings& settings,
                             uint64_t seed, const Eigen::MatrixXd& covariance0,
                             const GenerationCallback& after_generation) {
+  const CandidateScorer score = [&](const std::vector<GaitPoses>& candidates) {
+    return pool.evaluate(start, goal, candidates, settings);
+  };
+  return optimize_cycle(score, basis, hand, mean0, params, seed, covariance0, after_generation);
+}
+
+CycleOptimum optimize_cycle(const CandidateScorer& score, const PoseBasis& basis,
+                            const HandModel& hand, const ActionVector& mean0,
+                            const OptimizerParams& params, uint64_t seed,
+                            const Eigen::MatrixXd& covariance0,
+                            const GenerationCallback& after_generation) {
   CmaesOptions options;
   options.lambda = params.lambda;
   options.sigma0 = params.sigma;
@@ -43,7 +54,7 @@ CycleOptimum optimize_cycle(RolloutPool& pool, const PoseBasis& basis, const Han
     const std::vector<Eigen::VectorXd>& population = cmaes.ask();
     candidates.clear();
     for (const Eigen::VectorXd& x : population) candidates.push_back(decode_action(basis, hand, x));
-    const std::vector<RolloutResult> results = pool.evaluate(start, goal, candidates, settings);
+    const std::vector<RolloutResult> results = score(candidates);
     fitness.clear();
     for (size_t i = 0; i < results.size(); ++i) {
       fitness.push_back(results[i].objective);

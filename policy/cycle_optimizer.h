@@ -43,6 +43,17 @@ struct CycleOptimum {
 /// (an anytime search hands over what it has).
 using GenerationCallback = std::function<bool(const CycleOptimum& best_so_far)>;
 
+/// Scores candidate cycles: one result per candidate, in candidate order.
+using CandidateScorer = std::function<std::vector<RolloutResult>(const std::vector<GaitPoses>&)>;
+
+/// Runs CMA-ES from `mean0` (and `covariance0` when not empty) with each generation scored by
+/// `score`. Deterministic when `score` is.
+CycleOptimum optimize_cycle(const CandidateScorer& score, const PoseBasis& basis,
+                            const HandModel& hand, const ActionVector& mean0,
+                            const OptimizerParams& params, uint64_t seed,
+                            const Eigen::MatrixXd& covariance0 = Eigen::MatrixXd(),
+                            const GenerationCallback& after_generation = nullptr);
+
 /// Runs CMA-ES from `mean0` (and `covariance0` when not empty) for the state `start` and goal.
 /// Same seed, same answer, for any number of threads in `pool`.
 CycleOptimum optimize_cycle(RolloutPool& pool, const PoseBasis& basis, const HandModel& hand,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <memory>
+#include <random>
 
 #include "engine/json_reader.h"
 #include "policy/cycle_optimizer.h"
@@ -22,6 +23,56 @@ RefineParams load_refine_params(const TaskConfig& task) {
   if (r.has("neighbours")) p.neighbours = static_cast<int>(r.at("neighbours").integer_in(0, 1000));
   return p;
 }
+
+StartJitter load_start_jitter(const JsonReader& r) {
+  StartJitter j;
+  j.starts = static_cast<int>(r.at("starts").integer_in(1, 64));
+  j.goal_rotation = r.at("goal_rotation").number_in(0, M_PI);
+  j.goal_offset = r.at("goal_offset").number_in(0, 0.1);
+  j.velocity = r.at("velocity").number_in(0, 10);
+  j.spin = r.at("spin").number_in(0, 100);
+  return j;
+}
+
+namespace {
+
+struct ScoredStart {
+  SimSnapshot start;
+  Goal goal;
+};
+
+// The exact start first, then the jittered copies, drawn from `seed` alone.
+std::vector<ScoredStart> scored_starts(const SimSnapshot& start, const Goal& goal,
+                                       const StartJitter& j, uint64_t seed) {
+  std::vector<ScoredStart> out{{start, goal}};
+  std::mt19937_64 rng(seed ^ 0x5DEECE66Dull);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  std::normal_distribution<double> normal;
+  auto in_ball = [&] {
+    Eigen::Vector3d v;
+    do v = Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
+    while (v.squaredNorm() > 1 || v.squaredNorm() < 1e-12);
+    return v;
+  };
+  for (int i = 1; i < j.starts; ++i) {
+    ScoredStart s{start, goal};
+    const Eigen::Vector3d turn = j.goal_rotation * in_ball();
+    s.goal.rotation =
+        (Eigen::Quaterniond(Eigen::AngleAxisd(turn.norm(), turn.normalized())) * goal.rotation)
+            .normalized();
+    s.goal.angle += j.goal_rotation * unit(rng);
+    s.goal.offset += j.goal_offset * in_ball();
+    BodyState& object = s.start.bodies[kNumSegments];
+    for (int a = 0; a < 3; ++a) {
+      object.linear_velocity[a] += j.velocity * normal(rng);
+      object.angular_velocity[a] += j.spin * normal(rng);
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace
 
 const char* refine_choice_name(RefineChoice c) {
   switch (c) {
@@ -51,17 +102,28 @@ RefinedCycle refine_cycle(RolloutPool& pool, const PolicyFile& policy, const Lea
   const ActionVector start_action = policy.policy.action(feature);
   RolloutSettings settings = setup.rollout;
   settings.value = policy_value_function(policy.policy);
+  const std::vector<ScoredStart> starts = scored_starts(start, goal, params.jitter, seed);
+  const int per_candidate = static_cast<int>(starts.size());
+  const CandidateScorer score = [&](const std::vector<GaitPoses>& candidates) {
+    std::vector<RolloutResult> r = pool.evaluate(start, goal, candidates, settings);
+    for (size_t v = 1; v < starts.size(); ++v) {
+      const std::vector<RolloutResult> rv =
+          pool.evaluate(starts[v].start, starts[v].goal, candidates, settings);
+      for (size_t i = 0; i < r.size(); ++i) r[i].objective += rv[i].objective;
+    }
+    for (RolloutResult& ri : r) ri.objective /= per_candidate;
+    return r;
+  };
   // The policy's own action and a cycle that only cradles the object compete with the search:
   // a short search must never make a cycle worse, and when every moving cycle is predicted to
   // drop the ball, holding it in the start pose may still keep it.
   RefinedCycle best;
   best.poses = decode_action(policy.basis, hand, start_action);
   best.action = start_action;
-  const std::vector<RolloutResult> fallback =
-      pool.evaluate(start, goal, {best.poses, setup.cradle}, settings);
+  const std::vector<RolloutResult> fallback = score({best.poses, setup.cradle});
   best.rollout = fallback[0];
   best.stored_objective = fallback[0].objective;
-  best.rollouts = 2;
+  best.rollouts = 2 * per_candidate;
   if (fallback[1].objective < best.rollout.objective) {
     best.choice = RefineChoice::kCradle;
     best.poses = setup.cradle;
@@ -75,7 +137,7 @@ RefinedCycle refine_cycle(RolloutPool& pool, const PolicyFile& policy, const Lea
     std::vector<GaitPoses> candidates;
     for (int i : near)
       candidates.push_back(decode_action(policy.basis, hand, policy.policy.stored_action(i)));
-    const std::vector<RolloutResult> tried = pool.evaluate(start, goal, candidates, settings);
+    const std::vector<RolloutResult> tried = score(candidates);
     for (size_t i = 0; i < tried.size(); ++i) {
       if (tried[i].objective < best.rollout.objective) {
         best.choice = RefineChoice::kNeighbour;
@@ -84,7 +146,7 @@ RefinedCycle refine_cycle(RolloutPool& pool, const PolicyFile& policy, const Lea
         best.rollout = tried[i];
       }
     }
-    best.rollouts += static_cast<int>(tried.size());
+    best.rollouts += static_cast<int>(tried.size()) * per_candidate;
     if (progress && !progress(best)) return best;
   }
   if (params.generations <= 0) return best;
@@ -102,11 +164,11 @@ RefinedCycle refine_cycle(RolloutPool& pool, const PolicyFile& policy, const Lea
       best.poses = decode_action(policy.basis, hand, o.action);
       best.rollout = o.rollout;
     }
-    best.rollouts = before_search + o.evaluations;
+    best.rollouts = before_search + o.evaluations * per_candidate;
     return !progress || progress(best);
   };
-  optimize_cycle(pool, policy.basis, hand, start, goal, start_action, search, settings, seed,
-                 Eigen::MatrixXd(), after_generation);
+  optimize_cycle(score, policy.basis, hand, start_action, search, seed, Eigen::MatrixXd(),
+                 after_generation);
   return best;
 }
 

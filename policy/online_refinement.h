@@ -12,11 +12,35 @@
 
 #include "engine/assets.h"
 #include "engine/episode.h"
+#include "engine/json_reader.h"
 #include "policy/learning_setup.h"
 #include "policy/policy_file.h"
 #include "policy/rollout_pool.h"
 
 namespace fg {
+
+/// Scoring a cycle over jittered copies of its start, so the chosen action holds near the
+/// state and not only at it (the robustness that made Wang, Fleet and Hertzmann's 2009
+/// controllers generalise; the k-NN applies a label to neighbours up to ~0.4 rad away). Each
+/// candidate's objective is its mean over the exact start and `starts - 1` copies, each with
+/// the goal turned by up to `goal_rotation` about a random axis and moved by up to
+/// `goal_offset`, and the object's velocity and spin changed by Gaussian noise of these
+/// deviations. The other rollout figures stay those of the exact start.
+struct StartJitter {
+  int starts = 1;
+  /// rad; the knob's goal angle moves by up to this too.
+  double goal_rotation = 0;
+  /// m.
+  double goal_offset = 0;
+  /// m/s, per axis.
+  double velocity = 0;
+  /// rad/s, per axis.
+  double spin = 0;
+};
+
+/// Reads {"starts", "goal_rotation", "goal_offset", "velocity", "spin"}; throws AssetError
+/// naming the file and field.
+StartJitter load_start_jitter(const JsonReader& r);
 
 /// The budget of the per-cycle search; no generations and no neighbours turn refinement off.
 struct RefineParams {
@@ -35,6 +59,8 @@ struct RefineParams {
   /// are from the exact state: each was optimised for a state near this one, and simulating
   /// them picks one that works here (0: none).
   int neighbours = 0;
+  /// Starts each candidate is scored over (1: the exact start only).
+  StartJitter jitter;
 };
 
 /// Reads the task's optional "refine" section ({"generations", "lambda", "sigma", optional

@@ -74,6 +74,37 @@ TEST(OnlineRefinement, SameAnswerForAnyThreadCountAndNewSeedsPerCycle) {
   EXPECT_FALSE(same_poses(a1, a2));
 }
 
+// Scoring over jittered starts: copies with zero jitter average to the exact objective at the
+// cost of their rollouts; real jitter changes the score, the same way for any thread count.
+TEST(OnlineRefinement, JitteredStartsAverageTheObjectiveDeterministically) {
+  KnobRefinement f;
+  RolloutPool one(f.assets, 1), two(f.assets, 2);
+  const SimSnapshot start = f.sim.save();
+  f.params.generations = 0;
+  const RefinedCycle exact =
+      refine_cycle(one, f.policy, f.setup, f.assets.hand, start, f.goal, f.params, 9);
+  EXPECT_EQ(exact.rollouts, 2);
+
+  f.params.jitter.starts = 3;
+  const RefinedCycle copies =
+      refine_cycle(one, f.policy, f.setup, f.assets.hand, start, f.goal, f.params, 9);
+  EXPECT_NEAR(copies.stored_objective, exact.stored_objective, 1e-12);
+  EXPECT_EQ(copies.rollouts, 6);
+
+  f.params.jitter.goal_rotation = 0.3;
+  f.params.jitter.spin = 0.5;
+  const RefinedCycle a =
+      refine_cycle(one, f.policy, f.setup, f.assets.hand, start, f.goal, f.params, 9);
+  const RefinedCycle b =
+      refine_cycle(two, f.policy, f.setup, f.assets.hand, start, f.goal, f.params, 9);
+  EXPECT_GT(std::abs(a.stored_objective - exact.stored_objective), 1e-6);
+  EXPECT_EQ(a.stored_objective, b.stored_objective);
+  // The figures other than the score are the exact start's.
+  RolloutSettings settings = f.setup.rollout;
+  settings.value = policy_value_function(f.policy.policy);
+  EXPECT_EQ(a.rollout.error_after, one.evaluate(start, f.goal, {a.poses}, settings)[0].error_after);
+}
+
 // The ball ships with a refine section, the knob (whose dial policy needs none) without one; a
 // bad field is named.
 TEST(OnlineRefinement, TaskFilesSayWhetherAndHowToRefine) {
