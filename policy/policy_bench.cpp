@@ -101,9 +101,31 @@ void BM_ShippedBallPolicyQuery(benchmark::State& state) {
       Eigen::Quaterniond(Eigen::AngleAxisd(1.05, Eigen::Vector3d(1, 1, 0).normalized()));
   const PolicyState query = policy_state(sim, goal);
   state.counters["states"] = file.policy.size();
+
   for (auto _ : state) benchmark::DoNotOptimize(file.policy.action(query));
 }
 BENCHMARK(BM_ShippedBallPolicyQuery)->Unit(benchmark::kMicrosecond);
+
+// Queries where ball episodes go: near stored states of the shipped ball policy (each turned
+// by 0.1 rad and its joints moved by 0.05 rad), one after another.
+void BM_ShippedBallPolicyVisitedQuery(benchmark::State& state) {
+  const Assets assets = load_assets(FG_ASSETS_DIR, "ball");
+  const PolicyFile file = load_policy_file(shipped_policy_path(assets), assets);
+  std::mt19937_64 rng(3);
+  std::vector<PolicyState> queries;
+  for (int i = 0; i < 256; ++i) {
+    PolicyState s = file.policy.state(static_cast<int>(rng() % file.policy.size()));
+    const Eigen::Vector3d axis =
+        Eigen::Vector3d(uniform01(rng) - 0.5, uniform01(rng) - 0.5, uniform01(rng) - 0.5);
+    s.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(0.1, axis.normalized())) * s.rotation;
+    for (int j = 0; j < kNumJoints; ++j) s.q[j] += 0.05 * (2 * uniform01(rng) - 1);
+    queries.push_back(s);
+  }
+  state.counters["states"] = file.policy.size();
+  size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(file.policy.action(queries[i++ % queries.size()]));
+}
+BENCHMARK(BM_ShippedBallPolicyVisitedQuery)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace fg
