@@ -7,6 +7,7 @@ add_library(fg_cli
   cli/policy_option.cpp
   cli/regress_command.cpp
   cli/run_command.cpp
+  cli/soak_command.cpp
   cli/train_command.cpp
 )
 target_include_directories(fg_cli PUBLIC ${PROJECT_SOURCE_DIR})

@@ -17,6 +17,7 @@ add_library(fg_policy
   pose_basis.cpp
   rollout.cpp
   rollout_pool.cpp
+  soak.cpp
   value_iteration.cpp
 )
 target_include_directories(fg_policy PUBLIC ${PROJECT_SOURCE_DIR})

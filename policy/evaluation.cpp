@@ -32,12 +32,11 @@ bool within_tolerance(const Task& task, const EvalParams& p, const ObjectState& 
          task.position_error(s, g) <= p.success_position;
 }
 
-namespace {
-
-// Goal i's pushes come from its own stream, whatever ran before it or on which thread.
 uint64_t goal_perturb_seed(const EvalParams& p, size_t goal_index) {
   return p.perturb_seed * 0x9E3779B97F4A7C15ull + goal_index;
 }
+
+namespace {
 
 GoalResult run_goal(const Assets& assets, const ActionSource& source, const Goal& goal,
                     const EvalParams& p, uint64_t perturb_seed) {
@@ -112,6 +111,53 @@ std::vector<GoalResult> evaluate_goals(const Assets& assets, const PolicyFile& p
   return results;
 }
 
+GoalResult run_sequential_goal(Episode& episode, PolicyDriver& driver, Perturber& perturber,
+                               const Goal& goal, const EvalParams& p) {
+  const Task& task = episode.task();
+  const int pushes_before = perturber.pushes();
+  const int nan_resets_before = episode.sim().warnings().nan_resets;
+  const PlannerStats planner_before =
+      driver.planner() ? driver.planner()->stats() : PlannerStats{};
+  episode.set_goal(goal);
+  driver.goal_changed(goal);
+  GoalResult r;
+  r.goal = goal;
+  r.met_at_start = within_tolerance(task, p, episode.sim().object_state(), goal);
+  const double start = episode.sim().time();
+  const int cycles_before = episode.controller().cycles;
+  double inside_since = -1;
+  const int steps = static_cast<int>(std::lround(p.seconds / episode.sim().dt()));
+  for (int i = 0; i < steps && !episode.stats().dropped; ++i) {
+    perturber.before_step(episode.sim());
+    episode.step();
+    if (within_tolerance(task, p, episode.sim().object_state(), goal)) {
+      if (inside_since < 0) inside_since = episode.sim().time();
+      if (episode.sim().time() - inside_since >= p.hold_seconds - 1e-9) {
+        r.success = true;
+        break;
+      }
+    } else {
+      inside_since = -1;
+    }
+  }
+  const ObjectState s = episode.sim().object_state();
+  r.dropped = episode.stats().dropped;
+  r.success = r.success && !r.dropped;
+  r.time_to_goal = r.success ? inside_since - start : -1;
+  r.cycles = episode.controller().cycles - cycles_before;
+  r.final_rotation_error = task.rotation_error(s, goal);
+  r.final_position_error = task.position_error(s, goal);
+  r.nan_resets = episode.sim().warnings().nan_resets - nan_resets_before;
+  r.simulated_seconds = episode.sim().time() - start;
+  r.state_hash = snapshot_hash(episode.sim().save());
+  r.pushes = perturber.pushes() - pushes_before;
+  if (driver.planner()) {
+    r.planner = driver.planner()->stats();
+    r.planner.add_counts(planner_before, -1);
+  }
+  return r;
+}
+
 std::vector<GoalResult> evaluate_sequential(const Assets& assets, const PolicyFile& policy,
                                             const std::vector<Goal>& goals, const EvalParams& p,
                                             int threads, const RefineParams& refine) {
@@ -120,54 +166,11 @@ std::vector<GoalResult> evaluate_sequential(const Assets& assets, const PolicyFi
   Episode episode(assets, goals[0]);
   PolicyDriver driver(assets, policy, refine, PlannerClock::kBudgeted, threads);
   episode.set_action_source(driver.source());
-  const Task& task = *assets.task;
-  const double dt = episode.sim().dt();
   // One stream of pushes over the whole sequence, as a user's hand would give them.
-  Perturber perturber(p.perturb, goal_perturb_seed(p, 0), task.config().object_radius);
-  PlannerStats before;
+  Perturber perturber(p.perturb, goal_perturb_seed(p, 0), assets.task->config().object_radius);
   for (const Goal& goal : goals) {
-    const int pushes_before = perturber.pushes();
-    episode.set_goal(goal);
-    driver.goal_changed(goal);
-    GoalResult r;
-    r.goal = goal;
-    r.met_at_start = within_tolerance(task, p, episode.sim().object_state(), goal);
-    const double start = episode.sim().time();
-    const int cycles_before = episode.controller().cycles;
-    double inside_since = -1;
-    const int steps = static_cast<int>(std::lround(p.seconds / dt));
-    for (int i = 0; i < steps && !episode.stats().dropped; ++i) {
-      perturber.before_step(episode.sim());
-      episode.step();
-      if (within_tolerance(task, p, episode.sim().object_state(), goal)) {
-        if (inside_since < 0) inside_since = episode.sim().time();
-        if (episode.sim().time() - inside_since >= p.hold_seconds - 1e-9) {
-          r.success = true;
-          break;
-        }
-      } else {
-        inside_since = -1;
-      }
-    }
-    const ObjectState s = episode.sim().object_state();
-    r.dropped = episode.stats().dropped;
-    r.success = r.success && !r.dropped;
-    r.time_to_goal = r.success ? inside_since - start : -1;
-    r.cycles = episode.controller().cycles - cycles_before;
-    r.final_rotation_error = task.rotation_error(s, goal);
-    r.final_position_error = task.position_error(s, goal);
-    r.nan_resets = episode.sim().warnings().nan_resets;
-    r.simulated_seconds = episode.sim().time() - start;
-    r.state_hash = snapshot_hash(episode.sim().save());
-    r.pushes = perturber.pushes() - pushes_before;
-    if (driver.planner()) {
-      const PlannerStats now = driver.planner()->stats();
-      r.planner = now;
-      r.planner.add_counts(before, -1);
-      before = now;
-    }
-    results.push_back(r);
-    if (!r.success) break;
+    results.push_back(run_sequential_goal(episode, driver, perturber, goal, p));
+    if (!results.back().success) break;
   }
   return results;
 }
@@ -198,14 +201,18 @@ EvalSummary summarize(const std::vector<GoalResult>& results) {
   return s;
 }
 
-uint64_t combined_state_hash(const std::vector<GoalResult>& results) {
-  uint64_t h = 1469598103934665603ull;  // FNV-1a offset basis and prime, as snapshot_hash
-  for (const GoalResult& r : results) {
-    for (int byte = 0; byte < 8; ++byte) {
-      h ^= (r.state_hash >> (8 * byte)) & 0xffu;
-      h *= 1099511628211ull;
-    }
+uint64_t extend_state_hash(uint64_t h, uint64_t state_hash) {
+  // FNV-1a, as snapshot_hash.
+  for (int byte = 0; byte < 8; ++byte) {
+    h ^= (state_hash >> (8 * byte)) & 0xffu;
+    h *= 1099511628211ull;
   }
+  return h;
+}
+
+uint64_t combined_state_hash(const std::vector<GoalResult>& results) {
+  uint64_t h = kStateHashBasis;
+  for (const GoalResult& r : results) h = extend_state_hash(h, r.state_hash);
   return h;
 }
 

@@ -7,9 +7,11 @@
 #include <vector>
 
 #include "engine/assets.h"
+#include "engine/episode.h"
 #include "engine/perturbation.h"
 #include "policy/cycle_planner.h"
 #include "policy/online_refinement.h"
+#include "policy/policy_driver.h"
 #include "policy/policy_file.h"
 
 namespace fg {
@@ -80,6 +82,15 @@ std::vector<GoalResult> evaluate_goals(const Assets& assets, const PolicyFile& p
                                        const std::vector<Goal>& goals, const EvalParams& params,
                                        int threads, const RefineParams& refine = {});
 
+/// The stream of pushes of goal `goal_index` (a sequence uses goal 0's throughout).
+uint64_t goal_perturb_seed(const EvalParams& p, size_t goal_index);
+
+/// Sets `goal` on a running episode and steps until it has been held for `hold_seconds`, the
+/// object drops, or `seconds` pass; the figures (pushes, NaN resets, planner counts) are this
+/// goal's own. The episode's action source must be `driver`'s.
+GoalResult run_sequential_goal(Episode& episode, PolicyDriver& driver, Perturber& perturber,
+                               const Goal& goal, const EvalParams& p);
+
 /// Runs the goals one after another in one episode, moving to the next after `hold_seconds`
 /// inside the tolerance; a goal not reached in `seconds` ends the run.
 std::vector<GoalResult> evaluate_sequential(const Assets& assets, const PolicyFile& policy,
@@ -94,6 +105,10 @@ EvalSummary summarize(const std::vector<GoalResult>& results);
 /// One fingerprint of a whole evaluation: 64-bit FNV-1a over the goals' state_hash values in
 /// goal order, each as 8 bytes least significant first.
 uint64_t combined_state_hash(const std::vector<GoalResult>& results);
+/// The FNV-1a offset basis combined_state_hash starts from.
+constexpr uint64_t kStateHashBasis = 1469598103934665603ull;
+/// combined_state_hash one goal at a time: `h` (from kStateHashBasis) extended by one goal's.
+uint64_t extend_state_hash(uint64_t h, uint64_t state_hash);
 
 /// Reads a goals file: one JSON object per line, {"angle": a} (knob) or {"quat": [w,x,y,z],
 /// "pos": [x,y,z]} (ball); each goal checked against the task's range. Throws AssetError

@@ -139,6 +139,25 @@ TEST(EvalCli, SequentialGoalsReportConsecutiveSuccesses) {
   EXPECT_GE(j["summary"]["consecutive_successes"].get<int>(), 1);
 }
 
+// `soak` (scripts/soak.sh): samples of resident memory over a span of simulated time, the same
+// run for the same seed, and a span too long to be meant is an error.
+TEST(EvalCli, SoakSamplesMemoryAndRepeatsForTheSameSeed) {
+  const std::string args = "soak --task knob --seconds 30 --sample-every 10 --seed 3 --json";
+  const Outcome a = run(args), b = run(args);
+  ASSERT_EQ(a.status, 0) << a.out;
+  const auto ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);
+  const auto& s = ja["summary"];
+  EXPECT_GE(s["simulated_seconds"].get<double>(), 30);
+  EXPECT_GE(s["goals"].get<int>(), 3);
+  EXPECT_GT(s["pushes"].get<int>(), 0);  // the knob task's perturb section
+  EXPECT_GT(s["rss_kib"].get<long>(), 1000);
+  EXPECT_GE(ja["samples"].size(), 4u);
+  EXPECT_EQ(s["state_hash"], jb["summary"]["state_hash"]);
+  const Outcome endless = fg::test::run_fingergait("soak --task knob --seconds 1e9", "2>&1");
+  EXPECT_EQ(endless.status, 2);
+  EXPECT_NE(endless.out.find("--seconds"), std::string::npos) << endless.out;
+}
+
 TEST(EvalCli, GoalsFileIsReadAndCheckedLineByLine) {
   const fs::path dir = fs::temp_directory_path() / ("fg_eval_test_" + std::to_string(getpid()));
   fs::create_directories(dir);

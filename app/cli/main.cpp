@@ -10,6 +10,7 @@
 #include "app/cli/optimize_command.h"
 #include "app/cli/regress_command.h"
 #include "app/cli/run_command.h"
+#include "app/cli/soak_command.h"
 #include "app/cli/train_command.h"
 #include "engine/asset_error.h"
 #include "engine/assets.h"
@@ -48,6 +49,7 @@ int main(int argc, char** argv) {
   fg::cli::add_train_command(app, action);
   fg::cli::add_eval_command(app, action);
   fg::cli::add_regress_command(app, action);
+  fg::cli::add_soak_command(app, action);
 #ifdef FINGERGAIT_HAVE_VIEWER
   fg::viewer::add_view_command(app, action);
 #endif
