@@ -214,7 +214,7 @@ AggregationRun load_aggregation_run(const std::string& path) {
   if (!root.at("seed").raw().is_number_unsigned())
     root.at("seed").fail("expected an unsigned integer");
   run.seed = root.at("seed").raw().get<uint64_t>();
-  run.asset_hash = std::stoull(root.at("asset_hash").string(), nullptr, 16);
+  run.asset_hash = root.at("asset_hash").hex64();
   run.rounds = static_cast<int>(root.at("rounds").integer_in(1, 1000));
   run.teacher_rounds = static_cast<int>(root.at("teacher_rounds").integer_in(0, 1000));
   run.goals_per_round = static_cast<int>(root.at("goals_per_round").integer_in(1, 100000));

@@ -8,6 +8,10 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
+
+#include "engine/asset_error.h"
+#include "engine/json_reader.h"
 
 namespace fg {
 namespace {
@@ -54,6 +58,19 @@ TEST(Aggregation, DoomedStateKeepsItsLowValueThroughSaveAndLoad) {
   const std::string path = temp_path("aggregation_roundtrip");
   save_aggregation_run(path, run);
   const AggregationRun back = load_aggregation_run(path);
+  // Found with tests/fuzz (aggregation_checkpoint): a hash that was not hex threw
+  // std::invalid_argument out of --resume instead of naming the field.
+  nlohmann::json bad = JsonReader::parse_file(path);
+  bad["asset_hash"] = "zz";
+  const std::string bad_path = temp_path("aggregation_bad_hash");
+  std::ofstream(bad_path) << bad.dump();
+  try {
+    load_aggregation_run(bad_path);
+    ADD_FAILURE() << "a non-hex asset_hash loaded";
+  } catch (const AssetError& e) {
+    EXPECT_EQ(std::string(e.what()), bad_path + ": asset_hash: expected 16 hexadecimal digits");
+  }
+  std::filesystem::remove(bad_path);
   std::filesystem::remove(path);
   ASSERT_EQ(back.states.size(), 2u);
   EXPECT_TRUE(back.states[0].doomed);
