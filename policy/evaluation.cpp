@@ -116,8 +116,7 @@ GoalResult run_sequential_goal(Episode& episode, PolicyDriver& driver, Perturber
   const Task& task = episode.task();
   const int pushes_before = perturber.pushes();
   const int nan_resets_before = episode.sim().warnings().nan_resets;
-  const PlannerStats planner_before =
-      driver.planner() ? driver.planner()->stats() : PlannerStats{};
+  const PlannerStats planner_before = driver.planner() ? driver.planner()->stats() : PlannerStats{};
   episode.set_goal(goal);
   driver.goal_changed(goal);
   GoalResult r;

@@ -24,7 +24,8 @@ TEST(Soak, KnobGoalsFollowOneAnotherForTheSimulatedSpan) {
   knob.params.sample_every = 10;
   knob.params.eval.perturb = {1.0, 0.02};
   int calls = 0;
-  const SoakReport r = soak(knob.assets, knob.policy, knob.params, [&](const SoakSample&) { return ++calls; });
+  const SoakReport r =
+      soak(knob.assets, knob.policy, knob.params, [&](const SoakSample&) { return ++calls; });
   EXPECT_GE(r.final.simulated_seconds, 40);
   EXPECT_LT(r.final.simulated_seconds, 40 + knob.params.eval.seconds + 1e-9);
   // The shipped knob policy reaches nearly every goal in a few seconds, pushed or not.

@@ -132,7 +132,8 @@ long resident_kib() {
 void add_soak_command(CLI::App& app, std::function<int()>& action) {
   auto o = std::make_shared<SoakOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "soak", "Random goals one after another with pushes for a long simulated time, sampling memory");
+      "soak",
+      "Random goals one after another with pushes for a long simulated time, sampling memory");
   cmd->add_option("--task", o->task, "Task")->capture_default_str();
   cmd->add_option("--policy", o->policy, "Policy file (default: the task's shipped policy)");
   cmd->add_option("--seconds", o->seconds, "Simulated seconds in all")
