@@ -8,6 +8,7 @@ add_library(fg_viewer_core
   demo_driver.cpp
   frame_profile.cpp
   goal_gizmo.cpp
+  object_spring.cpp
   scene.cpp
   session.cpp
   settings.cpp
@@ -36,11 +37,11 @@ set_source_files_properties(resource_paths.cpp PROPERTIES
   COMPILE_DEFINITIONS "FINGERGAIT_SOURCE_SHADERS=\"${PROJECT_SOURCE_DIR}/shaders\"")
 
 if(FINGERGAIT_TESTS)
-  # Input mapping, gizmo math, clock, settings, session drivers, scene content and
-  # the profile's report: no window, no GL.
+  # Input mapping, gizmo math, clock, settings, session drivers, scene content, the object
+  # pull's spring and the profile's report: no window, no GL.
   fg_add_test(viewer_unit_test
     SOURCES camera_test.cpp goal_gizmo_test.cpp sim_clock_test.cpp settings_test.cpp
-            session_test.cpp scene_test.cpp shortcuts_test.cpp
+            session_test.cpp scene_test.cpp shortcuts_test.cpp object_spring_test.cpp
             frame_profile_test.cpp
     LIBS fg_viewer_core)
 

@@ -175,6 +175,39 @@ std::optional<double> intersect_box(const Ray& ray, const Eigen::Isometry3d& pos
   return t0;
 }
 
+std::optional<double> intersect_cylinder(const Ray& ray, const Eigen::Isometry3d& pose,
+                                         double radius, double half_height) {
+  // In the cylinder's frame it is the overlap of the slab |z| <= half_height and the infinite
+  // cylinder x^2 + y^2 <= radius^2: the ray is inside both between the later entry and the
+  // earlier exit.
+  const Eigen::Vector3d o = pose.inverse() * ray.origin;
+  const Eigen::Vector3d d = pose.linear().transpose() * ray.direction;
+  double t0 = 0, t1 = 1e30;
+  if (std::abs(d.z()) < 1e-12) {
+    if (std::abs(o.z()) > half_height) return std::nullopt;
+  } else {
+    double a = (-half_height - o.z()) / d.z();
+    double b = (half_height - o.z()) / d.z();
+    if (a > b) std::swap(a, b);
+    t0 = std::max(t0, a);
+    t1 = std::min(t1, b);
+  }
+  const double qa = d.x() * d.x() + d.y() * d.y();
+  const double qb = o.x() * d.x() + o.y() * d.y();
+  const double qc = o.x() * o.x() + o.y() * o.y() - radius * radius;
+  if (qa < 1e-18) {
+    if (qc > 0) return std::nullopt;  // parallel to the axis, outside the side
+  } else {
+    const double disc = qb * qb - qa * qc;
+    if (disc < 0) return std::nullopt;
+    const double s = std::sqrt(disc);
+    t0 = std::max(t0, (-qb - s) / qa);
+    t1 = std::min(t1, (-qb + s) / qa);
+  }
+  if (t0 > t1) return std::nullopt;
+  return t0;
+}
+
 double closest_on_line(const Ray& ray, const Eigen::Vector3d& p, const Eigen::Vector3d& dir) {
   // Minimise |p + u dir - (o + t d)|^2 over u and t (both directions unit).
   const Eigen::Vector3d w0 = p - ray.origin;

@@ -65,6 +65,10 @@ std::optional<double> intersect_capsule(const Ray& ray, const Eigen::Vector3d& a
 /// Nearest t >= 0 where the ray enters a box given by its pose and half extents.
 std::optional<double> intersect_box(const Ray& ray, const Eigen::Isometry3d& pose,
                                     const Eigen::Vector3d& half);
+/// Nearest t >= 0 where the ray enters a capped cylinder about its pose's local z, z in
+/// [-half_height, half_height].
+std::optional<double> intersect_cylinder(const Ray& ray, const Eigen::Isometry3d& pose,
+                                         double radius, double half_height);
 
 /// Closest approach between the ray and segment a-b: the ray parameter and the distance.
 struct RaySegmentApproach {

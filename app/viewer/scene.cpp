@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "app/viewer/object_spring.h"
+
 namespace fg::viewer {
 
 namespace {
@@ -279,13 +281,7 @@ std::optional<Eigen::Vector3d> pick_surface(const Episode& episode, const Ray& r
   const auto keep = [&](std::optional<double> t) {
     if (t && (!best || *t < *best)) best = t;
   };
-  const Eigen::Isometry3d op = sim.object_pose();
-  if (tc.object_kind == ObjectKind::kHingedCylinder) {
-    keep(
-        intersect_box(ray, op, Vector3d(tc.object_radius, tc.object_radius, tc.object_height / 2)));
-  } else {
-    keep(intersect_sphere(ray, op.translation(), tc.object_radius));
-  }
+  keep(intersect_object(ray, tc, sim.object_pose()));
   keep(intersect_box(ray, sim.hand_to_world(), sim.hand().palm_half_extents));
   for (int f = 0; f < kNumFingers; ++f) {
     for (int s = 0; s < kSegmentsPerFinger; ++s) {

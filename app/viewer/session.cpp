@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "app/viewer/scene.h"
 #include "engine/asset_error.h"
 #include "policy/learning_setup.h"
 #include "policy/policy_controller.h"
@@ -118,7 +119,25 @@ void Session::use_fixed_cycle() {
   policy_error_.clear();  // chosen, so no longer a fallback needing an explanation
 }
 
+bool Session::begin_pull(const Ray& ray) {
+  const Simulation& sim = episode_->sim();
+  std::optional<ObjectPull> p = start_pull(ray, sim.task().config(), sim.object_pose());
+  if (!p) return false;
+  // Only what can be seen is grabbed: not through a finger or the palm in front of the object.
+  const std::optional<Eigen::Vector3d> first = pick_surface(*episode_, ray);
+  if (first && (*first - ray.origin).norm() < (p->target - ray.origin).norm() - 1e-6) return false;
+  pull_ = *p;
+  return true;
+}
+
+void Session::pull_to(const Ray& ray) {
+  if (pull_) move_pull(*pull_, ray);
+}
+
 void Session::step() {
+  // The pull acts during this step; the controller then reacts to where the object went, as
+  // it would to any push.
+  pull_force_ = pull_ ? apply_pull(episode_->sim(), *pull_) : Eigen::Vector3d::Zero();
   episode_->step();
   const Simulation& sim = episode_->sim();
   history_.push_back(Sample{sim.time(), sim.grasp_quality(), episode_->controller().phase});
@@ -127,6 +146,8 @@ void Session::step() {
 }
 
 void Session::reset() {
+  end_pull();
+  pull_force_.setZero();
   episode_->reset();
   history_.clear();
 }

@@ -5,11 +5,13 @@
 
 #include <deque>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "app/viewer/goal_gizmo.h"
+#include "app/viewer/object_spring.h"
 #include "engine/assets.h"
 #include "engine/episode.h"
 #include "policy/online_refinement.h"
@@ -43,8 +45,20 @@ class Session {
 
   /// One physics step of the episode (controller included), recorded in the history.
   void step();
-  /// Episode, controller and history back to the start; the goal and the driver stay.
+  /// Episode, controller and history back to the start (a pull ends); the goal and the driver
+  /// stay.
   void reset();
+  /// Starts pulling the object with a spring (Ctrl+right-drag) at the point where `ray` first
+  /// meets it; false, and nothing changes, when it misses or the hand is in front.
+  bool begin_pull(const Ray& ray);
+  /// Moves the pull's target to where `ray` crosses its plane (no-op when not pulling).
+  void pull_to(const Ray& ray);
+  /// Lets go; the controller carries on from wherever the object is.
+  void end_pull() { pull_.reset(); }
+  /// The pull in progress, or nullptr.
+  const ObjectPull* pull() const { return pull_ ? &*pull_ : nullptr; }
+  /// The pull's force during the last step (N, world frame; zero when not pulling).
+  const Eigen::Vector3d& pull_force() const { return pull_force_; }
   /// Sets the goal (throws std::invalid_argument when out of range); a policy sees it at the
   /// start of its next cycle, a plan in flight restarts for it.
   void set_goal(const Goal& g);
@@ -118,6 +132,8 @@ class Session {
   std::string driver_label_ = kFixedCycleLabel;
   std::string policy_error_;
   GoalGizmo gizmo_;
+  std::optional<ObjectPull> pull_;
+  Eigen::Vector3d pull_force_ = Eigen::Vector3d::Zero();
   std::deque<Sample> history_;
   std::vector<std::string> policy_files_;
   std::mt19937_64 rng_{20120605};

@@ -72,6 +72,7 @@ const std::vector<Shortcut>& shortcuts() {
       {"Ctrl+Q", "quit"},
       {"Left drag", "orbit; on a goal handle: drag the goal"},
       {"Right drag", "pan"},
+      {"Ctrl+right-drag", "pull the object with a spring"},
       {"Scroll", "zoom"},
       {"Double-click", "centre the view on the point"},
   };

@@ -1,6 +1,7 @@
 #include "app/viewer/shortcuts.h"
 
 #include <set>
+#include <string>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -39,6 +40,13 @@ TEST(Shortcuts, EveryActionHasAKeyAndTheHelpListsThem) {
   reached.erase(Action::kNone);
   EXPECT_EQ(reached.size(), static_cast<size_t>(Action::kQuit));  // kNone is 0, kQuit the last
   EXPECT_GE(shortcuts().size(), reached.size());
+}
+
+TEST(Shortcuts, TheHelpListsTheMouse) {
+  std::set<std::string> keys;
+  for (const Shortcut& s : shortcuts()) keys.insert(s.keys);
+  for (const char* k : {"Left drag", "Right drag", "Ctrl+right-drag", "Scroll", "Double-click"})
+    EXPECT_EQ(keys.count(k), 1u) << k;
 }
 
 }  // namespace

@@ -60,7 +60,7 @@ std::string timestamped_png(const std::string& task) {
   return "fingergait-" + task + "-" + stamp + ".png";
 }
 
-enum class MouseMode { kNone, kOrbit, kPan, kGizmo };
+enum class MouseMode { kNone, kOrbit, kPan, kGizmo, kPull };
 
 class App {
  public:
@@ -80,6 +80,7 @@ class App {
   void set_goal(const Goal& g);
   void note(std::string text, bool error);
   void draw_overlay(float view_w);
+  void draw_pull();
   bool write_screenshot(const std::string& path);
   // Screenshots and videos step in lockstep and must be deterministic: the planner is budgeted.
   PlannerClock planner_clock() const {
@@ -88,7 +89,7 @@ class App {
 
   // Input, called from GLFW's callbacks (after ImGui's own, which chain to them).
   void on_key(int key, int action, int mods);
-  void on_mouse_button(int button, int action);
+  void on_mouse_button(int button, int action, int mods);
   void on_cursor(double x, double y);
   void on_scroll(double dy);
   static App& of(GLFWwindow* w) { return *static_cast<App*>(glfwGetWindowUserPointer(w)); }
@@ -288,8 +289,8 @@ int App::open_window() {
   glfwSetKeyCallback(win, [](GLFWwindow* h, int key, int, int action, int mods) {
     of(h).on_key(key, action, mods);
   });
-  glfwSetMouseButtonCallback(win, [](GLFWwindow* h, int button, int action, int) {
-    of(h).on_mouse_button(button, action);
+  glfwSetMouseButtonCallback(win, [](GLFWwindow* h, int button, int action, int mods) {
+    of(h).on_mouse_button(button, action, mods);
   });
   glfwSetCursorPosCallback(win, [](GLFWwindow* h, double x, double y) { of(h).on_cursor(x, y); });
   glfwSetScrollCallback(win, [](GLFWwindow* h, double, double dy) { of(h).on_scroll(dy); });
@@ -415,6 +416,7 @@ void App::draw_overlay(float view_w) {
                 message_is_error_ ? IM_COL32(190, 30, 20, 255) : IM_COL32(20, 110, 40, 255),
                 message_.c_str());
   }
+  draw_pull();
   if (!settings_.toggles.goal_gizmo) return;
   const GoalGizmo& g = session_->gizmo();
   const Goal& goal = session_->episode().goal();
@@ -433,6 +435,23 @@ void App::draw_overlay(float view_w) {
   const ImVec2 p(static_cast<float>(px->x()) + 10, static_cast<float>(px->y()) - 8);
   dl->AddText(ImVec2(p.x + 1, p.y + 1), IM_COL32(0, 0, 0, 160), label);
   dl->AddText(p, IM_COL32(255, 215, 40, 255), label);
+}
+
+void App::draw_pull() {
+  // The spring of a pull, from the grab point on the object to the target under the cursor.
+  const ObjectPull* pull = session_->pull();
+  if (!pull) return;
+  const Eigen::Vector3d grab = pull->grab_point(session_->episode().sim().object_pose());
+  const auto a = camera_.project(grab, view_width(), window_height());
+  const auto b = camera_.project(pull->target, view_width(), window_height());
+  if (!a || !b) return;
+  ImDrawList* dl = ImGui::GetBackgroundDrawList();
+  const ImVec2 pa(static_cast<float>(a->x()), static_cast<float>(a->y()));
+  const ImVec2 pb(static_cast<float>(b->x()), static_cast<float>(b->y()));
+  dl->AddLine(pa, pb, IM_COL32(0, 0, 0, 140), 4.0f);
+  dl->AddLine(pa, pb, IM_COL32(80, 220, 255, 255), 2.0f);
+  dl->AddCircleFilled(pa, 4.0f, IM_COL32(80, 220, 255, 255));
+  dl->AddCircle(pb, 5.0f, IM_COL32(80, 220, 255, 255), 0, 2.0f);
 }
 
 void App::switch_task(const std::string& name) {
@@ -543,9 +562,11 @@ void App::on_key(int key, int action, int mods) {
   apply(r);
 }
 
-void App::on_mouse_button(int button, int action) {
+void App::on_mouse_button(int button, int action, int mods) {
   if (action == GLFW_RELEASE) {
     if (mouse_ == MouseMode::kGizmo) session_->gizmo().end_drag();
+    // Any release lets go, whichever button was pressed since: the policy carries on.
+    session_->end_pull();
     gizmo_state_.active = GizmoHandle::kNone;
     mouse_ = MouseMode::kNone;
     return;
@@ -556,6 +577,14 @@ void App::on_mouse_button(int button, int action) {
   mouse_x_ = x;
   mouse_y_ = y;
   if (x >= view_width()) return;
+  // MuJoCo's perturbation: Ctrl+right-drag on the object pulls it; elsewhere it pans.
+  if (button == GLFW_MOUSE_BUTTON_RIGHT && (mods & GLFW_MOD_CONTROL) &&
+      session_->begin_pull(ray_at(x, y))) {
+    if (mouse_ == MouseMode::kGizmo) session_->gizmo().end_drag();
+    gizmo_state_.active = GizmoHandle::kNone;
+    mouse_ = MouseMode::kPull;
+    return;
+  }
   if (button != GLFW_MOUSE_BUTTON_LEFT) {
     mouse_ = MouseMode::kPan;
     return;
@@ -599,6 +628,9 @@ void App::on_cursor(double x, double y) {
     case MouseMode::kGizmo:
       set_goal(session_->gizmo().drag_to(ray_at(x, y)));
       break;
+    case MouseMode::kPull:
+      session_->pull_to(ray_at(x, y));
+      break;
     case MouseMode::kNone: {
       const bool over_view =
           x < view_width() && !(window_.imgui_started() && ImGui::GetIO().WantCaptureMouse);
@@ -615,7 +647,10 @@ void App::on_scroll(double dy) {
   if (window_.imgui_started() && ImGui::GetIO().WantCaptureMouse) return;
   double x = 0, y = 0;
   glfwGetCursorPos(window_.handle(), &x, &y);
-  if (x < view_width()) camera_.zoom(dy);
+  if (x >= view_width()) return;
+  camera_.zoom(dy);
+  // The cursor now points elsewhere in the pull's plane.
+  if (mouse_ == MouseMode::kPull) session_->pull_to(ray_at(x, y));
 }
 
 }  // namespace

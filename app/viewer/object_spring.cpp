@@ -1,0 +1,115 @@
+#include "app/viewer/object_spring.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fg::viewer {
+
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+
+namespace {
+
+// Knob grab points nearer the hinge than this fraction of the radius count as this far out:
+// the lever, and with it the force, stays bounded near the axis.
+constexpr double kMinLeverFraction = 0.25;
+
+bool is_knob(const TaskConfig& task) { return task.object_kind == ObjectKind::kHingedCylinder; }
+
+// The knob's hinge axis in the world (the cylinder's local z).
+Vector3d hinge_axis(const Eigen::Isometry3d& pose) { return pose.linear().col(2); }
+
+}  // namespace
+
+std::optional<double> intersect_object(const Ray& ray, const TaskConfig& task,
+                                       const Eigen::Isometry3d& pose) {
+  if (is_knob(task))
+    return intersect_cylinder(ray, pose, task.object_radius, task.object_height / 2);
+  return intersect_sphere(ray, pose.translation(), task.object_radius);
+}
+
+std::optional<ObjectPull> start_pull(const Ray& ray, const TaskConfig& task,
+                                     const Eigen::Isometry3d& pose) {
+  const std::optional<double> t = intersect_object(ray, task, pose);
+  if (!t) return std::nullopt;
+  ObjectPull p;
+  const Vector3d at = ray.at(*t);
+  p.local_point = pose.inverse() * at;
+  // Facing the camera: the target stays under the cursor at the depth it was grabbed.
+  p.plane_point = at;
+  p.plane_normal = ray.direction;
+  p.target = at;
+  return p;
+}
+
+void move_pull(ObjectPull& pull, const Ray& ray) {
+  if (const auto t = intersect_plane(ray, pull.plane_point, pull.plane_normal))
+    pull.target = ray.at(*t);
+}
+
+Matrix3d point_mass(const TaskConfig& task, const Eigen::Isometry3d& pose, const Vector3d& offset) {
+  const double m = task.object_mass;
+  const double r = task.object_radius;
+  if (!is_knob(task)) {
+    // A force f at offset o accelerates the point by f / m + (I^-1 (o x f)) x o; for a solid
+    // sphere (ODE's dMassSetSphereTotal) I is 2/5 m r^2 about every axis.
+    const double inertia = 0.4 * m * r * r;
+    const Matrix3d inverse =
+        Matrix3d::Identity() / m +
+        (offset.squaredNorm() * Matrix3d::Identity() - offset * offset.transpose()) / inertia;
+    return inverse.inverse();
+  }
+  // On the hinge only the tangent axis x offset moves: inertia over the lever squared along it,
+  // nothing the other ways (the hinge takes those forces).
+  const double inertia = 0.5 * m * r * r;  // solid cylinder about its axis
+  const Vector3d lever = hinge_axis(pose).cross(offset);
+  const double length = lever.norm();
+  if (length < 1e-12) return Matrix3d::Zero();
+  const Vector3d tangent = lever / length;
+  const double arm = std::max(length, kMinLeverFraction * r);
+  return inertia / (arm * arm) * tangent * tangent.transpose();
+}
+
+Vector3d pull_force(const ObjectPull& pull, const TaskConfig& task, const ObjectMotion& motion,
+                    double dt, const SpringParams& params) {
+  const Vector3d point = pull.grab_point(motion.pose);
+  const Vector3d offset = point - motion.pose.translation();
+  const Vector3d velocity = motion.linear_velocity + motion.angular_velocity.cross(offset);
+  const Vector3d stretch = pull.target - point;
+  const double omega = std::min(params.omega, params.max_omega_dt / dt);
+  // F = M (omega^2 stretch - 2 zeta omega v): a unit-mass spring-damper for the grab point.
+  Vector3d f = point_mass(task, motion.pose, offset) *
+               (omega * omega * stretch - 2 * params.damping_ratio * omega * velocity);
+  if (is_knob(task) && task.hinge_friction_torque > 0) {
+    // The hinge friction's breakaway force along the tangent, towards the target. It never
+    // exceeds the friction, so on its own it cannot move the dial.
+    const Vector3d lever = hinge_axis(motion.pose).cross(offset);
+    const double length = lever.norm();
+    if (length > 1e-12) {
+      const Vector3d tangent = lever / length;
+      const double arm = std::max(length, kMinLeverFraction * task.object_radius);
+      f += tangent * (task.hinge_friction_torque / arm) *
+           std::tanh(stretch.dot(tangent) / params.friction_ramp);
+    }
+  }
+  const double max_force = params.max_acceleration * task.object_mass;
+  const double norm = f.norm();
+  if (norm > max_force) f *= max_force / norm;
+  return f;
+}
+
+Vector3d apply_pull(Simulation& sim, const ObjectPull& pull, const SpringParams& params) {
+  const Matrix3d R = sim.hand_to_world().linear();
+  const ObjectState s = sim.object_state();
+  ObjectMotion motion;
+  motion.pose = sim.object_pose();
+  motion.linear_velocity = R * s.linear_velocity;
+  motion.angular_velocity = R * s.angular_velocity;
+  const Vector3d f = pull_force(pull, sim.task().config(), motion, sim.dt(), params);
+  // push_object takes an impulse over the step and the point, both in the hand frame.
+  const Vector3d offset = pull.grab_point(motion.pose) - motion.pose.translation();
+  sim.push_object(R.transpose() * f * sim.dt(), R.transpose() * offset);
+  return f;
+}
+
+}  // namespace fg::viewer

@@ -1,0 +1,357 @@
+// The object pull (Ctrl+right-drag): where a ray grabs the ball and the knob, the spring's force
+// against its closed form and its clamp, and pulls through a headless session.
+#include "app/viewer/object_spring.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "app/viewer/scene.h"
+#include "app/viewer/session.h"
+
+namespace fg::viewer {
+namespace {
+
+using Eigen::Isometry3d;
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+
+constexpr double kDt = 0.017;
+
+TaskConfig ball_task() {
+  TaskConfig t;
+  t.object_kind = ObjectKind::kFreeSphere;
+  t.object_radius = 0.033;
+  t.object_mass = 0.06;
+  return t;
+}
+
+TaskConfig knob_task() {
+  TaskConfig t;
+  t.object_kind = ObjectKind::kHingedCylinder;
+  t.object_radius = 0.03;
+  t.object_height = 0.03;
+  t.object_mass = 0.1;
+  t.hinge_friction_torque = 0.03;
+  return t;
+}
+
+Isometry3d pose_at(const Vector3d& centre) {
+  Isometry3d p = Isometry3d::Identity();
+  p.linear() = Eigen::AngleAxisd(0.6, Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  p.translation() = centre;
+  return p;
+}
+
+TEST(ObjectSpring, GrabsTheBallWhereTheRayEntersIt) {
+  const TaskConfig task = ball_task();
+  const double r = task.object_radius;
+  const Vector3d centre(0.05, 0.02, 0.3);
+  const Isometry3d pose = pose_at(centre);
+  // A ray passing h from the centre enters it at depth sqrt(r^2 - h^2) before the closest point.
+  const Vector3d dir = Vector3d(1, -0.5, -0.2).normalized();
+  const Vector3d side = dir.cross(Vector3d::UnitZ()).normalized();
+  const double h = 0.6 * r;
+  const Ray ray{centre - 0.4 * dir + h * side, dir};
+  const auto pull = start_pull(ray, task, pose);
+  ASSERT_TRUE(pull);
+  const Vector3d expected = centre + h * side - std::sqrt(r * r - h * h) * dir;
+  EXPECT_LT((pull->grab_point(pose) - expected).norm(), 1e-12);
+  EXPECT_LT((pull->local_point - pose.inverse() * expected).norm(), 1e-12);
+  EXPECT_LT((pull->target - expected).norm(), 1e-12);
+  // The target's plane goes through the grab point and faces the camera.
+  EXPECT_LT((pull->plane_point - expected).norm(), 1e-12);
+  EXPECT_LT((pull->plane_normal - dir).norm(), 1e-12);
+  // The grab point rides with the ball.
+  Isometry3d moved = pose;
+  moved.translation() += Vector3d(0.01, 0, 0);
+  moved.linear() = Eigen::AngleAxisd(1.0, Vector3d::UnitZ()) * pose.linear();
+  EXPECT_NEAR((pull->grab_point(moved) - moved.translation()).norm(), r, 1e-12);
+  // Passing just outside misses.
+  const Ray miss{centre - 0.4 * dir + 1.01 * r * side, dir};
+  EXPECT_FALSE(start_pull(miss, task, pose));
+}
+
+TEST(ObjectSpring, GrabsTheKnobOnItsCapAndItsSide) {
+  const TaskConfig task = knob_task();
+  const double r = task.object_radius, half = task.object_height / 2;
+  const Isometry3d pose = pose_at(Vector3d(0.1, 0, 0.2));
+  const Vector3d axis = pose.linear().col(2), across = pose.linear().col(0);
+  const Vector3d c = pose.translation();
+  // Down the axis, off centre: onto the cap.
+  const Ray down{c + 0.5 * r * across + 0.3 * axis, -axis};
+  const auto cap = intersect_object(down, task, pose);
+  ASSERT_TRUE(cap);
+  EXPECT_NEAR(*cap, 0.3 - half, 1e-12);
+  // Square to the axis: onto the side.
+  const Ray in{c + 0.3 * across + 0.2 * half * axis, -across};
+  const auto side = intersect_object(in, task, pose);
+  ASSERT_TRUE(side);
+  EXPECT_NEAR(*side, 0.3 - r, 1e-12);
+  // Past the rim, beyond the cap, and the eye inside.
+  EXPECT_FALSE(intersect_object(Ray{c + 1.1 * r * across + 0.3 * axis, -axis}, task, pose));
+  EXPECT_FALSE(intersect_object(Ray{c + 0.3 * across + 1.1 * half * axis, -across}, task, pose));
+  EXPECT_EQ(*intersect_object(Ray{c, across}, task, pose), 0);
+  // Slanted rays from above and outside: through the side just below the cap's edge, or
+  // starting higher, onto the cap just inside it.
+  const Vector3d slant = (-across - 0.2 * axis).normalized();
+  const Ray low{c + 0.1 * across + (half + 0.01) * axis, slant};
+  const auto t_low = intersect_object(low, task, pose);
+  ASSERT_TRUE(t_low);
+  const Vector3d p_low = pose.inverse() * low.at(*t_low);
+  EXPECT_NEAR(std::hypot(p_low.x(), p_low.y()), r, 1e-12);
+  EXPECT_NEAR(p_low.z(), half - 0.004, 1e-12);
+  const Ray high{c + 0.1 * across + (half + 0.018) * axis, slant};
+  const auto t_high = intersect_object(high, task, pose);
+  ASSERT_TRUE(t_high);
+  const Vector3d p_high = pose.inverse() * high.at(*t_high);
+  EXPECT_NEAR(std::hypot(p_high.x(), p_high.y()), 0.01, 1e-12);
+  EXPECT_NEAR(p_high.z(), half, 1e-12);
+}
+
+TEST(ObjectSpring, TheTargetFollowsTheCursorInThePlaneFacingTheCamera) {
+  const TaskConfig task = ball_task();
+  const Isometry3d pose = pose_at(Vector3d(0, 0, 0.3));
+  const Vector3d eye(0.4, -0.1, 0.45);
+  auto pull = start_pull(Ray{eye, (pose.translation() - eye).normalized()}, task, pose);
+  ASSERT_TRUE(pull);
+  const Vector3d aim = pose.translation() + Vector3d(0.02, 0.05, 0.04);
+  const Ray ray{eye, (aim - eye).normalized()};
+  move_pull(*pull, ray);
+  EXPECT_NEAR((pull->target - pull->plane_point).dot(pull->plane_normal), 0, 1e-12);
+  EXPECT_NEAR((pull->target - eye).cross(ray.direction).norm(), 0, 1e-12);
+  // A ray away from the plane leaves the target where it was.
+  const Vector3d before = pull->target;
+  move_pull(*pull, Ray{eye, -ray.direction});
+  EXPECT_EQ(pull->target, before);
+}
+
+TEST(ObjectSpring, TheBallsSpringIsItsMassAlongTheRadiusAndLessAcross) {
+  const TaskConfig task = ball_task();
+  const double m = task.object_mass, r = task.object_radius;
+  const SpringParams params;
+  const double w = params.omega;  // 25 rad/s is within the stability bound at 17 ms
+  ASSERT_LT(w * kDt, params.max_omega_dt);
+  ObjectMotion motion;
+  motion.pose = pose_at(Vector3d(0, 0, 0.3));
+  const Vector3d u = Vector3d(1, 1, 0).normalized(), across = Vector3d(0, 0, 1);
+  ObjectPull pull;
+  pull.local_point = motion.pose.linear().transpose() * (r * u);
+  const Vector3d grab = pull.grab_point(motion.pose);
+  const auto force = [&](const Vector3d& stretch) {
+    pull.target = grab + stretch;
+    return pull_force(pull, task, motion, kDt, params);
+  };
+  // Along the radius the whole mass follows: F = m w^2 s.
+  EXPECT_LT((force(0.01 * u) - m * w * w * 0.01 * u).norm(), 1e-12);
+  // Across it the ball also turns, 1/m + r^2/I = 3.5/m for a solid sphere: F = m/3.5 w^2 s.
+  EXPECT_LT((force(0.01 * across) - m / 3.5 * w * w * 0.01 * across).norm(), 1e-12);
+  // Anything else is the sum of the two (same direction, a closed-form size).
+  const Vector3d s = 0.01 * u + 0.02 * across;
+  const Vector3d f = force(s);
+  EXPECT_LT((f - (m * w * w * 0.01 * u + m / 3.5 * w * w * 0.02 * across)).norm(), 1e-12);
+  EXPECT_GT(f.dot(s), 0);
+  // Damping of the grab point's velocity, critical: -2 w m v along the radius.
+  pull.target = grab;
+  motion.linear_velocity = 0.1 * u;
+  EXPECT_LT((pull_force(pull, task, motion, kDt, params) + 2 * w * m * 0.1 * u).norm(), 1e-12);
+  // Spin moves the grab point too, across the radius: w x o.
+  motion.linear_velocity.setZero();
+  motion.angular_velocity = Vector3d(0, 0, 2.0);
+  const Vector3d v = motion.angular_velocity.cross(r * u);
+  EXPECT_LT((pull_force(pull, task, motion, kDt, params) + 2 * w * m / 3.5 * v).norm(), 1e-12);
+  // Long steps lower omega to keep the explicit step stable.
+  motion.angular_velocity.setZero();
+  pull.target = grab + 0.01 * u;
+  const double slow = params.max_omega_dt / 0.05;
+  EXPECT_LT((pull_force(pull, task, motion, 0.05, params) - m * slow * slow * 0.01 * u).norm(),
+            1e-12);
+}
+
+TEST(ObjectSpring, TheKnobsSpringTurnsItAndCarriesTheHingeFriction) {
+  const TaskConfig task = knob_task();
+  const double m = task.object_mass, r = task.object_radius;
+  const SpringParams params;
+  const double w = params.omega;
+  ObjectMotion motion;
+  motion.pose = pose_at(Vector3d(0.1, 0, 0.2));
+  const Vector3d axis = motion.pose.linear().col(2);
+  const Vector3d out = motion.pose.linear().col(0), tangent = axis.cross(out);
+  ObjectPull pull;
+  pull.local_point = Vector3d(r, 0, 0.01);  // on the side, off the middle
+  const Vector3d grab = pull.grab_point(motion.pose);
+  const auto force = [&](const Vector3d& stretch) {
+    pull.target = grab + stretch;
+    return pull_force(pull, task, motion, kDt, params);
+  };
+  // Along the tangent: the inertia about the hinge over the lever squared, I = m r^2 / 2, plus
+  // the friction torque over the lever ramping in with the stretch.
+  const double s = 0.004;
+  const Vector3d expected =
+      (0.5 * m * w * w * s + task.hinge_friction_torque / r * std::tanh(s / params.friction_ramp)) *
+      tangent;
+  EXPECT_LT((force(s * tangent) - expected).norm(), 1e-12);
+  EXPECT_LT((force(-s * tangent) + expected).norm(), 1e-12);
+  // The hinge takes pulls along the lever and the axis: no force.
+  EXPECT_LT(force(0.01 * out).norm(), 1e-12);
+  EXPECT_LT(force(0.01 * axis).norm(), 1e-12);
+  // The feed-forward never exceeds the friction: with no stretch nothing at all.
+  EXPECT_LT(force(Vector3d::Zero()).norm(), 1e-12);
+  EXPECT_LT(force(1e-4 * tangent).norm() * r, task.hinge_friction_torque);
+  // Damping the rim's speed: -2 w (I / r^2) v.
+  pull.target = grab;
+  motion.angular_velocity = 3.0 * axis;
+  EXPECT_LT(
+      (pull_force(pull, task, motion, kDt, params) + 2 * w * 0.5 * m * 3.0 * r * tangent).norm(),
+      1e-12);
+}
+
+TEST(ObjectSpring, TheForceIsClampedKeepingItsDirection) {
+  for (const TaskConfig& task : {ball_task(), knob_task()}) {
+    SpringParams params;
+    ObjectMotion motion;
+    motion.pose = pose_at(Vector3d(0, 0, 0.2));
+    ObjectPull pull;
+    pull.local_point = Vector3d(task.object_radius, 0, 0);
+    const Vector3d grab = pull.grab_point(motion.pose);
+    const Vector3d tangent = motion.pose.linear().col(1);
+    pull.target = grab + 0.01 * tangent;
+    const Vector3d small = pull_force(pull, task, motion, kDt, params);
+    ASSERT_LT(small.norm(), params.max_acceleration * task.object_mass);
+    pull.target = grab + 5.0 * tangent;  // a cursor dragged far off
+    const Vector3d big = pull_force(pull, task, motion, kDt, params);
+    EXPECT_NEAR(big.norm(), params.max_acceleration * task.object_mass, 1e-9);
+    EXPECT_NEAR(big.normalized().dot(tangent), 1, 1e-9);
+    // The knob's lever is floored near the axis, so its force stays bounded there too.
+    pull.local_point = Vector3d(1e-6, 0, 0);
+    pull.target = pull.grab_point(motion.pose) + 0.01 * tangent;
+    EXPECT_LE(pull_force(pull, task, motion, kDt, params).norm(),
+              params.max_acceleration * task.object_mass + 1e-9);
+  }
+}
+
+// A headless session on the shipped ball task, driven by its stored actions (deterministic).
+class PullSession : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    session_ = std::make_unique<Session>(default_assets_dir(), "ball");
+    session_->set_refine_enabled(false);
+    for (int i = 0; i < 30; ++i) session_->step();
+  }
+  Vector3d centre() const { return session_->episode().sim().object_pose().translation(); }
+  // The ray from the default camera's eye through the ball's centre.
+  Ray camera_ray() const {
+    const OrbitCamera c = default_camera(session_->episode().sim());
+    return Ray{c.eye(), (centre() - c.eye()).normalized()};
+  }
+  double stretch() const {
+    const ObjectPull* p = session_->pull();
+    return (p->target - p->grab_point(session_->episode().sim().object_pose())).norm();
+  }
+
+  std::unique_ptr<Session> session_;
+};
+
+TEST_F(PullSession, ADragLiftsTheBallToTheTargetAndThePolicyCarriesOn) {
+  const Ray ray = camera_ray();
+  ASSERT_TRUE(session_->begin_pull(ray)) << "the hand hides the ball from the default camera";
+  const TaskConfig& task = session_->assets().task->config();
+  const double r = task.object_radius;
+  EXPECT_NEAR((session_->pull()->target - centre()).norm(), r, 1e-9);
+  EXPECT_EQ(session_->pull_force(), Vector3d::Zero());
+  // Drag the cursor 8 cm up the screen, out of the cupped hand.
+  const Vector3d start = centre();
+  const Vector3d aim = session_->pull()->target + Vector3d(0, 0, 0.08);
+  session_->pull_to(Ray{ray.origin, (aim - ray.origin).normalized()});
+  const double initial = stretch();
+  ASSERT_GT(initial, 0.07);
+  double fastest = 0;
+  for (int i = 0; i < 300; ++i) {
+    session_->step();
+    ASSERT_LE(session_->pull_force().norm(),
+              SpringParams().max_acceleration * task.object_mass + 1e-9);
+    if (i >= 100)
+      fastest = std::max(fastest, session_->episode().sim().object_state().linear_velocity.norm());
+  }
+  // Out of the hand it hangs from the spring, its weight stretching it by g / omega^2 (1.6 cm,
+  // give or take the fingers still cycling and knocking it), and nothing blew up.
+  EXPECT_NEAR(stretch(), 9.81 / (25.0 * 25.0), 0.004);
+  EXPECT_GT(centre().z() - start.z(), 0.03);
+  EXPECT_LT(fastest, 0.3);
+  EXPECT_EQ(session_->episode().sim().warnings().nan_resets, 0);
+  // Let go: the pull force stops, the ball falls and the controller keeps cycling.
+  session_->end_pull();
+  EXPECT_EQ(session_->pull(), nullptr);
+  const int cycles = session_->episode().controller().cycles;
+  const double lifted = centre().z();
+  for (int i = 0; i < 120; ++i) session_->step();
+  EXPECT_EQ(session_->pull_force(), Vector3d::Zero());
+  EXPECT_LT(centre().z(), lifted - 0.02);
+  EXPECT_TRUE(session_->episode().controller_active());
+  EXPECT_GT(session_->episode().controller().cycles, cycles);
+}
+
+TEST_F(PullSession, OnlyAVisibleObjectIsGrabbedAndResetLetsGo) {
+  // Beside the ball: no pull, and dragging or stepping without one changes nothing.
+  const Ray ray = camera_ray();
+  const Vector3d side = ray.direction.cross(Vector3d::UnitZ()).normalized();
+  EXPECT_FALSE(session_->begin_pull(Ray{ray.origin + 0.05 * side, ray.direction}));
+  EXPECT_EQ(session_->pull(), nullptr);
+  session_->pull_to(ray);
+  session_->step();
+  EXPECT_EQ(session_->pull_force(), Vector3d::Zero());
+  // From under the palm the ball is behind the hand.
+  const Vector3d below = centre() - Vector3d(0, 0, 0.3);
+  const Ray up{below, (centre() - below).normalized()};
+  ASSERT_TRUE(intersect_object(up, session_->assets().task->config(),
+                               session_->episode().sim().object_pose()));
+  EXPECT_FALSE(session_->begin_pull(up));
+  // Reset ends a pull.
+  ASSERT_TRUE(session_->begin_pull(ray));
+  session_->step();
+  session_->reset();
+  EXPECT_EQ(session_->pull(), nullptr);
+  EXPECT_EQ(session_->pull_force(), Vector3d::Zero());
+}
+
+// The dial turns the way it is pulled, against the hinge friction and the fingers: compared
+// with where the fixed cycle alone takes it in the same time.
+TEST(PullSessionKnob, PullingTheDialTurnsIt) {
+  constexpr int kSteps = 120;
+  double unpulled = 0;
+  {
+    Session s(default_assets_dir(), "knob");
+    s.use_fixed_cycle();
+    for (int i = 0; i < kSteps; ++i) s.step();
+    unpulled = s.episode().sim().object_state().angle;
+  }
+  for (const double direction : {1.0, -1.0}) {
+    Session s(default_assets_dir(), "knob");
+    s.use_fixed_cycle();
+    const Simulation& sim = s.episode().sim();
+    const TaskConfig& task = sim.task().config();
+    const Isometry3d pose = sim.object_pose();
+    const Vector3d axis = pose.linear().col(2), centre = pose.translation();
+    // Aim at points round the rim until one is seen past the fingers.
+    const Vector3d eye = default_camera(sim).eye();
+    for (int k = 0; k < 16 && !s.pull(); ++k) {
+      const Vector3d out =
+          pose.linear() * Vector3d(std::cos(k * M_PI / 8), std::sin(k * M_PI / 8), 0);
+      const Vector3d rim = centre + 0.9 * task.object_radius * out;
+      s.begin_pull(Ray{eye, (rim - eye).normalized()});
+    }
+    ASSERT_NE(s.pull(), nullptr) << "the fingers hide the whole rim";
+    // Drag the cursor 3 cm along the grab point's tangent: for direction 1 a right-handed turn
+    // about the cylinder's z, the task's hinge axis, which object_state().angle measures.
+    const Vector3d grab = s.pull()->target;
+    const Vector3d tangent = axis.cross(grab - centre).normalized();
+    const Vector3d aim = grab + direction * 0.03 * tangent;
+    s.pull_to(Ray{eye, (aim - eye).normalized()});
+    for (int i = 0; i < kSteps; ++i) s.step();
+    EXPECT_GT(direction * (sim.object_state().angle - unpulled), 0.3) << direction;
+    EXPECT_EQ(sim.warnings().nan_resets, 0);
+  }
+}
+
+}  // namespace
+}  // namespace fg::viewer
