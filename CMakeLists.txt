@@ -3,6 +3,8 @@ project(fingergait VERSION 0.1 LANGUAGES CXX)
 
 option(FINGERGAIT_VIEWER "Build the OpenGL/ImGui viewer (app/viewer)" ON)
 option(FINGERGAIT_TESTS "Build the unit and integration tests" ON)
+option(FINGERGAIT_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; instruments everything)"
+       OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -11,6 +13,17 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 add_compile_options(-Wall -Wextra -Wpedantic)
+
+# Fuzzing (scripts/fuzz.sh): every library gets libFuzzer's coverage instrumentation and ASan +
+# UBSan (any UB report aborts, so libFuzzer keeps the input); tests/fuzz links the fuzzer's main.
+if(FINGERGAIT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "FINGERGAIT_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
@@ -43,4 +56,7 @@ add_subdirectory(policy)
 add_subdirectory(app)
 if(FINGERGAIT_TESTS)
   add_subdirectory(tests)
+endif()
+if(FINGERGAIT_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
