@@ -3,6 +3,7 @@ project(fingergait VERSION 0.1 LANGUAGES CXX)
 
 option(FINGERGAIT_VIEWER "Build the OpenGL/ImGui viewer (app/viewer)" ON)
 option(FINGERGAIT_TESTS "Build the unit and integration tests" ON)
+option(FINGERGAIT_MPI "Use MPI when CMake finds it (mpirun -np N fingergait train|eval)" ON)
 option(FINGERGAIT_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; instruments everything)"
        OFF)
 
@@ -26,6 +27,15 @@ if(FINGERGAIT_FUZZ)
 endif()
 
 find_package(PkgConfig REQUIRED)
+# policy/cluster.cpp: without MPI a run is a cluster of one rank, and everything else is the same.
+if(FINGERGAIT_MPI)
+  find_package(MPI COMPONENTS CXX QUIET)
+endif()
+if(MPI_CXX_FOUND)
+  message(STATUS "MPI: ${MPI_CXX_LIBRARIES} (mpirun -np N fingergait train|eval)")
+else()
+  message(STATUS "MPI: not found, or FINGERGAIT_MPI=OFF; one process only")
+endif()
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 # JUnit XML of `fingergait regress` (written by app/, read back by tests/).
 pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET GLOBAL tinyxml2)

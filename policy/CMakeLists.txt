@@ -2,6 +2,7 @@
 add_library(fg_policy
   action_file.cpp
   aggregation.cpp
+  cluster.cpp
   cmaes.cpp
   cycle_optimizer.cpp
   cycle_planner.cpp
@@ -22,6 +23,10 @@ add_library(fg_policy
 )
 target_include_directories(fg_policy PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fg_policy PUBLIC fg_engine Eigen3::Eigen Threads::Threads)
+if(MPI_CXX_FOUND)
+  target_link_libraries(fg_policy PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(fg_policy PRIVATE FG_HAVE_MPI)
+endif()
 
 # Unit tests of this folder.
 include(tests.cmake OPTIONAL)

@@ -11,6 +11,7 @@
 #include "engine/episode.h"
 #include "engine/json_reader.h"
 #include "engine/snapshot.h"
+#include "policy/cluster.h"
 #include "policy/policy_controller.h"
 #include "policy/policy_driver.h"
 
@@ -85,8 +86,11 @@ std::vector<GoalResult> evaluate_goals(const Assets& assets, const PolicyFile& p
                                        const std::vector<Goal>& goals, const EvalParams& params,
                                        int threads, const RefineParams& refine) {
   std::vector<GoalResult> results(goals.size());
+  // In an MPI job each rank runs its share of the goals, then all exchange: a goal's result
+  // depends on its index alone, so the results are those of one process.
+  const auto [first, last] = cluster_share(goals.size());
   if (refining(refine)) {
-    for (size_t i = 0; i < goals.size(); ++i) {
+    for (size_t i = first; i < last; ++i) {
       // Each goal's searches are seeded by its index, so a goal's result does not depend on
       // which goals ran before it.
       RefineParams goal_refine = refine;
@@ -96,18 +100,19 @@ std::vector<GoalResult> evaluate_goals(const Assets& assets, const PolicyFile& p
           run_goal(assets, driver.source(), goals[i], params, goal_perturb_seed(params, i));
       results[i].planner = driver.planner()->stats();
     }
-    return results;
+  } else {
+    const ActionSource source = policy_action_source(policy, assets.hand);
+    std::atomic<size_t> next{first};
+    auto work = [&, last = last] {
+      for (size_t i; (i = next++) < last;)
+        results[i] = run_goal(assets, source, goals[i], params, goal_perturb_seed(params, i));
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+    work();
+    for (std::thread& t : pool) t.join();
   }
-  const ActionSource source = policy_action_source(policy, assets.hand);
-  std::atomic<size_t> next{0};
-  auto work = [&] {
-    for (size_t i; (i = next++) < goals.size();)
-      results[i] = run_goal(assets, source, goals[i], params, goal_perturb_seed(params, i));
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
+  cluster_exchange(results);
   return results;
 }
 

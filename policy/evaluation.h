@@ -77,7 +77,8 @@ bool within_tolerance(const Task& task, const EvalParams& p, const ObjectState& 
 
 /// Runs one fresh episode per goal, `threads` at a time; results in goal order and the same
 /// for any thread count. With refinement on, goals run one at a time and the threads run the
-/// pipelined planner's searches (budgeted: deterministic).
+/// pipelined planner's searches (budgeted: deterministic). In an MPI job the goals are split
+/// over the ranks and every rank returns all the results, the same as one process's.
 std::vector<GoalResult> evaluate_goals(const Assets& assets, const PolicyFile& policy,
                                        const std::vector<Goal>& goals, const EvalParams& params,
                                        int threads, const RefineParams& refine = {});

@@ -1,8 +1,10 @@
 #include "policy/rollout_pool.h"
 
+#include <algorithm>
 #include <limits>
-
 #include <stdexcept>
+
+#include "policy/cluster.h"
 
 namespace fg {
 
@@ -62,6 +64,21 @@ void RolloutPool::worker_loop(int slot) {
 std::vector<RolloutResult> RolloutPool::evaluate(const SimSnapshot& start, const Goal& goal,
                                                  const std::vector<GaitPoses>& candidates,
                                                  const RolloutSettings& settings) {
+  if (!distributed_ || cluster_size() == 1) return evaluate_here(start, goal, candidates, settings);
+  // Each candidate's result depends on the candidate alone, so which rank runs it changes
+  // nothing: the exchanged results are those of one process.
+  const auto [first, last] = cluster_share(candidates.size());
+  const std::vector<GaitPoses> mine(candidates.begin() + first, candidates.begin() + last);
+  const std::vector<RolloutResult> here = evaluate_here(start, goal, mine, settings);
+  std::vector<RolloutResult> results(candidates.size());
+  std::copy(here.begin(), here.end(), results.begin() + first);
+  cluster_exchange(results);
+  return results;
+}
+
+std::vector<RolloutResult> RolloutPool::evaluate_here(const SimSnapshot& start, const Goal& goal,
+                                                      const std::vector<GaitPoses>& candidates,
+                                                      const RolloutSettings& settings) {
   std::vector<RolloutResult> results(candidates.size());
   {
     std::lock_guard<std::mutex> lock(mutex_);

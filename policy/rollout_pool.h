@@ -34,12 +34,20 @@ class RolloutPool {
   /// turns it off.
   void set_cancel_flag(const std::atomic<bool>* flag) { cancel_ = flag; }
 
+  /// With `on`, each evaluate() splits its candidates over the ranks of the MPI job (each
+  /// rank's share on its own threads) and exchanges the results: every rank of the job must
+  /// then make the same evaluate() calls in the same order, from its main thread.
+  void distribute_over_ranks(bool on) { distributed_ = on; }
+
   /// Number of threads evaluating (workers + caller).
   int threads() const { return static_cast<int>(sims_.size()); }
   /// The simulation of thread slot 0 (the caller's), e.g. to replay the best candidate.
   Simulation& simulation() { return *sims_[0]; }
 
  private:
+  std::vector<RolloutResult> evaluate_here(const SimSnapshot& start, const Goal& goal,
+                                           const std::vector<GaitPoses>& candidates,
+                                           const RolloutSettings& settings);
   void worker_loop(int slot);
   void work(int slot);
 
@@ -60,6 +68,7 @@ class RolloutPool {
   uint64_t batch_ = 0;
   bool stop_ = false;
   const std::atomic<bool>* cancel_ = nullptr;
+  bool distributed_ = false;
 };
 
 }  // namespace fg

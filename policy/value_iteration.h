@@ -101,6 +101,9 @@ class ValueIteration {
   KnnPolicy policy(const TrainingRun& run) const;
   /// Mean value of the visited states.
   static double mean_value(const TrainingRun& run);
+  /// Splits each generation's candidates over the ranks of the MPI job (policy/cluster.h):
+  /// every rank runs the same steps and gets the same results as one process.
+  void distribute_over_ranks() { pool_.distribute_over_ranks(true); }
 
  private:
   const Assets& assets_;

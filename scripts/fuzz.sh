@@ -22,7 +22,7 @@ scripts/install_packages.sh cmake make pkg-config libode-dev libeigen3-dev libcl
   nlohmann-json3-dev libtinyxml2-dev clang libclang-rt-14-dev libfuzzer-14-dev
 
 # -O1 -g without NDEBUG: the project's FG_ASSERT invariants and Eigen's bounds checks stay on.
-cmake -S . -B "$dir" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+cmake -S . -B "$dir" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFINGERGAIT_MPI=OFF \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DFINGERGAIT_FUZZ=ON -DFINGERGAIT_TESTS=OFF \
   -DFINGERGAIT_VIEWER=OFF
 cmake --build "$dir" -j "$jobs" --target fuzz

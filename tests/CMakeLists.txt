@@ -11,6 +11,7 @@ target_compile_definitions(cli_test PRIVATE
 fg_add_test(train_cli_test SOURCES train_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(train_cli_test fingergait)
 target_compile_definitions(train_cli_test PRIVATE FG_CLI_BINARY="$<TARGET_FILE:fingergait>")
+target_include_directories(train_cli_test PRIVATE ${PROJECT_SOURCE_DIR})
 
 # eval / run --policy with the shipped policies (lower bars than the measured ones).
 fg_add_test(eval_cli_test SOURCES eval_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
@@ -46,3 +47,13 @@ add_test(NAME report_test
          COMMAND ${FG_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/report_test.py $<TARGET_FILE:fingergait>
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(report_test PROPERTIES TIMEOUT 120)
+
+# mpirun -np 3 on localhost: train and eval equal one process; a killed rank ends the job and
+# --resume finishes it (only with MPI and its launcher).
+if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
+  fg_add_test(mpi_cli_test SOURCES mpi_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
+  add_dependencies(mpi_cli_test fingergait)
+  target_compile_definitions(mpi_cli_test PRIVATE FG_CLI_BINARY="$<TARGET_FILE:fingergait>"
+                                                  FG_MPIRUN="${MPIEXEC_EXECUTABLE}")
+  target_include_directories(mpi_cli_test PRIVATE ${PROJECT_SOURCE_DIR})
+endif()

@@ -3,9 +3,11 @@
 // shell and captures what it prints: shared by the command-line integration tests.
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace fg::test {
 
@@ -15,10 +17,11 @@ struct Outcome {
   std::string out;
 };
 
-/// Runs `FG_CLI_BINARY args streams`; `streams` picks what is captured ("2>&1", "2>/dev/null").
-inline Outcome run_fingergait(const std::string& args, const std::string& streams) {
+/// Runs the shell command `command streams`; `streams` picks what is captured ("2>&1",
+/// "2>/dev/null").
+inline Outcome run_shell(const std::string& command, const std::string& streams) {
   Outcome o;
-  FILE* p = popen((std::string(FG_CLI_BINARY) + " " + args + " " + streams).c_str(), "r");
+  FILE* p = popen((command + " " + streams).c_str(), "r");
   if (!p) return o;
   char buf[4096];
   size_t n;
@@ -26,6 +29,32 @@ inline Outcome run_fingergait(const std::string& args, const std::string& stream
   const int status = pclose(p);
   o.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return o;
+}
+
+/// Runs `FG_CLI_BINARY args streams`; `streams` picks what is captured ("2>&1", "2>/dev/null").
+inline Outcome run_fingergait(const std::string& args, const std::string& streams) {
+  return run_shell(std::string(FG_CLI_BINARY) + " " + args, streams);
+}
+
+/// Starts `args` (args[0] is the program's path) with stdout to /dev/null; its pid.
+inline pid_t spawn(std::vector<std::string> args) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    if (!freopen("/dev/null", "w", stdout)) _exit(127);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+/// Waits for `pid`: its exit status, or 128 + the signal that ended it.
+inline int wait_exit(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
 }  // namespace fg::test

@@ -14,6 +14,7 @@
 #include "app/cli/train_command.h"
 #include "engine/asset_error.h"
 #include "engine/assets.h"
+#include "policy/cluster.h"
 
 #ifdef FINGERGAIT_HAVE_VIEWER
 #include "app/viewer/resource_paths.h"
@@ -36,9 +37,8 @@ std::string version_text() {
   return text;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+// The command line's subcommand, run; its exit status.
+int run_command_line(int argc, char** argv) {
   CLI::App app{"fingergait: a simulated hand that reaches goals by finger gaiting"};
   app.require_subcommand(0, 1);
   app.set_version_flag("--version", version_text,
@@ -76,6 +76,20 @@ int main(int argc, char** argv) {
     return action();
   } catch (const std::exception& e) {
     std::cerr << "fingergait: error: " << e.what() << "\n";
+    // The other ranks would wait for this one until their timeout: end the job now.
+    if (fg::cluster_size() > 1) fg::cluster_abort(2);
     return 2;
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Under mpirun every rank runs the command; rank 0 alone prints its report (the others'
+  // stdout is dropped) and writes files.
+  fg::cluster_init(&argc, &argv);
+  if (!fg::cluster_leader()) std::cout.rdbuf(nullptr);
+  const int status = run_command_line(argc, argv);
+  fg::cluster_finalize();
+  return status;
 }

@@ -11,6 +11,7 @@
 #include "engine/assets.h"
 #include "engine/file_util.h"
 #include "policy/aggregation.h"
+#include "policy/cluster.h"
 #include "policy/policy_file.h"
 #include "policy/value_iteration.h"
 
@@ -53,6 +54,8 @@ void clear_stale_temp_files(const std::string& out) {
 
 // `train --aggregate BASE`: DAgger rounds on top of a trained policy (policy/aggregation.h).
 int aggregate(const TrainOptions& o) {
+  if (cluster_size() > 1)
+    throw std::invalid_argument("train --aggregate: runs in one process; start it without mpirun");
   const Assets assets = load_cli_assets(o.assets, o.task);
   const PolicyFile base = load_policy_file(o.aggregate, assets);
   AggregationParams params = load_aggregation_params(assets.task->config());
@@ -146,9 +149,13 @@ int train(const TrainOptions& o) {
   const std::string checkpoint = o.out + ".checkpoint.json";
   const std::string curve = o.out + ".curve.csv";
 
-  clear_stale_temp_files(o.out);
+  // In an MPI job every rank runs this same loop (in step: each generation's candidates are
+  // split over the ranks and their results exchanged); rank 0 alone writes and prints.
+  const bool leader = cluster_leader();
+  if (leader) clear_stale_temp_files(o.out);
 
   ValueIteration vi(assets, setup, params, threads);
+  vi.distribute_over_ranks();
   TrainingRun run;
   if (o.resume && std::filesystem::exists(checkpoint)) {
     run = load_training_run(checkpoint);
@@ -158,11 +165,12 @@ int train(const TrainOptions& o) {
           checkpoint +
           ": was started with another task, seed or assets; remove it or drop --resume");
     }
-    std::cerr << "resuming " << checkpoint << " at sweep " << run.sweep + 1 << ", state "
-              << run.next + 1 << "\n";
+    if (leader)
+      std::cerr << "resuming " << checkpoint << " at sweep " << run.sweep + 1 << ", state "
+                << run.next + 1 << "\n";
   } else {
     run = vi.start(o.seed, bootstrap, sweeps);
-    save_training_run(checkpoint, run);
+    if (leader) save_training_run(checkpoint, run);
   }
 
   const auto start = std::chrono::steady_clock::now();
@@ -171,6 +179,7 @@ int train(const TrainOptions& o) {
     const int sweep = run.sweep, index = run.next, of = run.sweep_size;
     vi.step(run);
     ++done_here;
+    if (!leader) continue;
     save_training_run(checkpoint, run);
     write_file_atomically(curve, curve_csv(run));
     if (!o.quiet && !run.curve.empty()) {
@@ -189,6 +198,7 @@ int train(const TrainOptions& o) {
   }
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!leader) return 0;
 
   PolicyFile file;
   file.task = assets.task->name();
@@ -201,6 +211,7 @@ int train(const TrainOptions& o) {
                    {"bootstrap_states", bootstrap},
                    {"sweeps", run.sweeps},
                    {"threads", threads},
+                   {"ranks", cluster_size()},
                    {"optimised_states", run.curve.size()},
                    {"training_seconds", total_seconds}};
   save_policy_file(o.out, file);
