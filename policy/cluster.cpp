@@ -6,6 +6,9 @@
 #include <thread>
 
 #ifdef FG_HAVE_MPI
+// The C API only: MPI's deprecated C++ bindings would otherwise come with the header.
+#define OMPI_SKIP_MPICXX 1
+#define MPICH_SKIP_MPICXX 1
 #include <mpi.h>
 #endif
 
@@ -14,6 +17,7 @@ namespace fg {
 namespace {
 
 bool joined = false;
+ExchangeStats stats;
 int rank_ = 0;
 int size_ = 1;
 
@@ -66,6 +70,7 @@ void cluster_abort(int code) {
 }
 
 int cluster_rank() { return rank_; }
+ExchangeStats cluster_exchange_stats() { return stats; }
 int cluster_size() { return size_; }
 
 double cluster_timeout() {
@@ -90,12 +95,18 @@ void cluster_exchange(void* bytes, size_t count, size_t block) {
                       MPI_COMM_WORLD, &request) != MPI_SUCCESS)
     throw ClusterError("MPI: the exchange between ranks failed to start");
   // Waiting with a deadline: a rank that died (or hangs) must end the run, not freeze it.
-  const auto deadline =
-      std::chrono::steady_clock::now() + std::chrono::duration<double>(cluster_timeout());
+  const auto start = std::chrono::steady_clock::now();
+  const auto deadline = start + std::chrono::duration<double>(cluster_timeout());
   for (int done = 0;;) {
     if (MPI_Test(&request, &done, MPI_STATUS_IGNORE) != MPI_SUCCESS)
       throw ClusterError("MPI: the exchange between ranks failed (a rank died?)");
-    if (done) return;
+    if (done) {
+      ++stats.exchanges;
+      stats.bytes += static_cast<double>(count * block);
+      stats.seconds +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      return;
+    }
     if (std::chrono::steady_clock::now() > deadline)
       throw ClusterError("rank " + std::to_string(rank_) + ": no answer from the other ranks in " +
                          std::to_string(static_cast<int>(cluster_timeout())) +

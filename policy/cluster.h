@@ -47,6 +47,16 @@ std::pair<size_t, size_t> cluster_share(size_t count);
 /// does not take part within cluster_timeout().
 void cluster_exchange(void* bytes, size_t count, size_t block);
 
+/// What the exchanges of this process cost so far: how many, bytes received, and seconds spent
+/// in them (the transfer plus waiting for the slowest rank's share).
+struct ExchangeStats {
+  long exchanges = 0;
+  double bytes = 0;
+  double seconds = 0;
+};
+/// The exchanges so far (zero outside an MPI job).
+ExchangeStats cluster_exchange_stats();
+
 /// cluster_exchange over a vector of plain values (no pointers inside: sent as bytes between
 /// copies of the same binary).
 template <class T>

@@ -214,6 +214,11 @@ int train(const TrainOptions& o) {
                    {"ranks", cluster_size()},
                    {"optimised_states", run.curve.size()},
                    {"training_seconds", total_seconds}};
+  if (cluster_size() > 1) {
+    const ExchangeStats x = cluster_exchange_stats();
+    file.training["exchanges"] = x.exchanges;
+    file.training["exchange_seconds"] = x.seconds;
+  }
   save_policy_file(o.out, file);
   std::cout << "wrote " << o.out << ": " << file.policy.size() << " states after " << run.sweeps
             << " sweeps, " << run.curve.size() << " optimisations, " << total_seconds
