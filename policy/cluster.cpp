@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <thread>
 
@@ -52,6 +53,16 @@ void cluster_init(int* argc, char*** argv) {
 #else
   (void)argc;
   (void)argv;
+  // N copies of a build without MPI would each run the whole job and write the same files.
+  const char* ranks = std::getenv("OMPI_COMM_WORLD_SIZE");
+  if (!ranks) ranks = std::getenv("PMI_SIZE");
+  if (ranks && std::atoi(ranks) > 1) {
+    std::fprintf(stderr,
+                 "fingergait: error: started by mpirun with %s ranks, but built without MPI "
+                 "(FINGERGAIT_MPI=OFF or no MPI found); rebuild with libopenmpi-dev\n",
+                 ranks);
+    std::exit(2);
+  }
 #endif
 }
 

@@ -21,7 +21,8 @@ struct ClusterError : std::runtime_error {
 };
 
 /// Joins the MPI job when the process was started by an MPI launcher (else nothing happens);
-/// call once from main before anything else uses the cluster.
+/// call once from main before anything else uses the cluster. A build without MPI started as
+/// one of several ranks prints one line and exits with status 2.
 void cluster_init(int* argc, char*** argv);
 /// Leaves the job (MPI_Finalize); nothing when cluster_init joined none.
 void cluster_finalize();
