@@ -1,8 +1,11 @@
 #pragma once
 // The k-NN function approximator of the policy Pi(s) and the value V(s) (paper §4): the k = 6
-// nearest stored states, weights 1/d^2 normalised to sum to 1. Brute force over the states
-// with a fixed-size neighbour list: no allocation per query, cost linear in the state count
-// (~350 states in the paper; measured in the policy benchmark).
+// nearest stored states, weights 1/d^2 normalised to sum to 1. An exact search, linear in the
+// state count (~350 states in the paper, 2865 in the shipped ball policy; measured by
+// policy_bench): each state keeps a compact record (its rotation, position, angle and joints
+// projected on their principal directions) that gives a cheap lower bound of d, and only the
+// states whose bound beats the k-th distance so far get the exact distance. No allocation per
+// query.
 
 #include <array>
 #include <vector>
@@ -63,8 +66,30 @@ class KnnPolicy {
   void update(int i, double value, const ActionVector& action);
 
  private:
+  /// Joint directions in a state's bound record: hand poses live near the span of a few
+  /// synergies (8 directions hold 99 % of the joint variance of the shipped ball policy).
+  static constexpr int kProjectedJoints = 8;
+  /// Columns of the bound records: rotation coefficients (x, y, z, w), position (3), angle,
+  /// projected joints.
+  static constexpr int kBoundColumns = 4 + 3 + 1 + kProjectedJoints;
+  using Projection = Eigen::Matrix<double, kProjectedJoints, kNumJoints>;
+
+  /// Appends state i's bound record (single precision) to the columns.
+  void append_bound_record(int i);
+  /// Recomputes the projection from the stored joints and every bound record (on add, as the
+  /// state count doubles).
+  void rebuild_projection();
+
   int k_;
   std::vector<PolicyState> states_;
+  // Orthonormal rows (the principal directions of the stored joints), so that
+  // ||P (qa - qb)|| <= ||qa - qb||.
+  Projection projection_ = Projection::Identity();
+  // One array per record column, one entry per state, so that the bound of every state is one
+  // vectorised pass.
+  std::array<std::vector<float>, kBoundColumns> bound_columns_;
+  // Whether every record entry is within the range where single-precision bounds are sound.
+  bool bounds_in_range_ = true;
   std::vector<double> values_;
   std::vector<ActionVector> actions_;
 };

@@ -74,7 +74,9 @@ TEST(KnnPolicy, PicksTheKNearest) {
 }
 
 // The pruned search returns exactly what sorting every distance does, on ball-like states
-// (random joints, rotations and offsets), for several k.
+// (random joints, rotations and offsets), for several k: far queries, and queries a small step
+// from a stored state (where episodes go, and where the rotation bound is tightest), with
+// duplicated states so ties are decided by index.
 TEST(KnnPolicy, PrunedSearchEqualsASortOfEveryDistance) {
   std::mt19937_64 rng(11);
   std::normal_distribution<double> normal(0, 1);
@@ -89,8 +91,20 @@ TEST(KnnPolicy, PrunedSearchEqualsASortOfEveryDistance) {
   for (int k : {1, 6, 16}) {
     KnnPolicy p(k);
     for (int i = 0; i < 500; ++i) p.add(random_state(), 0, constant_action(0));
-    for (int trial = 0; trial < 50; ++trial) {
-      const PolicyState query = random_state();
+    for (int i = 0; i < 20; ++i) p.add(p.state(7 * i), 0, constant_action(0));
+    for (int trial = 0; trial < 100; ++trial) {
+      PolicyState query = random_state();
+      if (trial % 2 == 1) {
+        const double step = trial % 4 == 1 ? 1e-3 : 1e-7;
+        const PolicyState& near = p.state(trial % p.size());
+        for (int j = 0; j < kNumJoints; ++j) query.q[j] = near.q[j] + step * normal(rng);
+        query.rotation = Eigen::Quaterniond(near.rotation.coeffs() +
+                                            step * Eigen::Vector4d(normal(rng), normal(rng),
+                                                                   normal(rng), normal(rng)))
+                             .normalized();
+        query.position =
+            near.position + step * Eigen::Vector3d(normal(rng), normal(rng), normal(rng));
+      }
       std::vector<std::pair<double, int>> all;
       for (int i = 0; i < p.size(); ++i) all.emplace_back(state_distance(query, p.state(i)), i);
       std::sort(all.begin(), all.end());
@@ -100,6 +114,31 @@ TEST(KnnPolicy, PrunedSearchEqualsASortOfEveryDistance) {
         EXPECT_EQ(n.index[j], all[j].second) << "k " << k << " rank " << j;
     }
   }
+}
+
+// States far outside the range where the single-precision bounds are sound (knob angles of
+// 1e4 rad one unit apart, and offsets of 1e6) still get their exact nearest neighbours.
+TEST(KnnPolicy, FarOutStatesGetTheExactNeighbours) {
+  KnnPolicy knob(3);
+  for (int i = 0; i < 40; ++i) knob.add(knob_state(1e4 + i), i, constant_action(i));
+  const Neighbours n = knob.neighbours(knob_state(1e4 + 20.2));
+  ASSERT_EQ(n.count, 3);
+  EXPECT_EQ(n.index[0], 20);
+  EXPECT_EQ(n.index[1], 21);
+  EXPECT_EQ(n.index[2], 19);
+
+  KnnPolicy ball(2);
+  for (int i = 0; i < 40; ++i) {
+    PolicyState s;
+    s.position = Eigen::Vector3d(1e6 + 0.01 * i, 0, 0);
+    ball.add(s, i, constant_action(i));
+  }
+  PolicyState query;
+  query.position = Eigen::Vector3d(1e6 + 0.312, 0, 0);
+  const Neighbours m = ball.neighbours(query);
+  ASSERT_EQ(m.count, 2);
+  EXPECT_EQ(m.index[0], 31);
+  EXPECT_EQ(m.index[1], 32);
 }
 
 TEST(StateDistance, QuaternionPartIsTheRotationAngle) {
