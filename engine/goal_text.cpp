@@ -40,7 +40,7 @@ std::string GoalText::implied_task() const {
 }
 
 Goal GoalText::resolve(const Task& task, std::optional<uint64_t> random_seed) const {
-  const bool knob = task.config().object_kind == ObjectKind::kHingedCylinder;
+  const bool knob = task.goal_kind() == GoalKind::kAngle;
   if (knob && (!quat.empty() || !pos.empty())) {
     throw std::invalid_argument(
         "--goal-quat/--goal-pos apply to the ball task; use --goal ANGLE for the knob");

@@ -15,7 +15,31 @@ double rotation_angle_between(const Eigen::Quaterniond& a, const Eigen::Quaterni
   return 2.0 * std::acos(std::min(1.0, w));
 }
 
+nlohmann::json Task::goal_json(const Goal& g) const {
+  if (goal_kind() == GoalKind::kAngle) return {{"angle", g.angle}};
+  return {{"quat", {g.rotation.w(), g.rotation.x(), g.rotation.y(), g.rotation.z()}},
+          {"pos", {g.offset.x(), g.offset.y(), g.offset.z()}}};
+}
+
+Goal Task::goal_from_json(const JsonReader& r) const {
+  Goal g = default_goal();
+  if (goal_kind() == GoalKind::kAngle) {
+    g.angle = r.at("angle").number();
+    return g;
+  }
+  const auto q = r.at("quat").numbers<4>();
+  const Eigen::Quaterniond rotation(q[0], q[1], q[2], q[3]);
+  if (rotation.norm() < 1e-9) r.at("quat").fail("expected a non-zero quaternion");
+  g.rotation = rotation.normalized();
+  g.offset = r.at("pos").vector3();
+  return g;
+}
+
 // ---- knob ----
+
+GoalKind KnobTask::goal_kind() const { return GoalKind::kAngle; }
+
+bool KnobTask::can_drop() const { return false; }
 
 double KnobTask::error(const ObjectState& s, const Goal& g) const {
   return std::abs(g.angle - s.angle);
@@ -63,6 +87,10 @@ ObjectState KnobTask::relative_to_goal(const ObjectState& s, const Goal& g) cons
 }
 
 // ---- ball ----
+
+GoalKind BallTask::goal_kind() const { return GoalKind::kPose; }
+
+bool BallTask::can_drop() const { return true; }
 
 double BallTask::error(const ObjectState& s, const Goal& g) const {
   return config().position_scale * position_error(s, g) + rotation_error(s, g);

@@ -10,6 +10,7 @@
 
 #include <Eigen/Geometry>
 
+#include "engine/json_reader.h"
 #include "engine/task_config.h"
 
 namespace fg {
@@ -21,6 +22,10 @@ struct Goal {
   Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();
 };
+
+/// What a task's goal is, which decides how goals are given, shown and reported: an angle
+/// about the object's axis (Goal::angle) or a pose (Goal::rotation and Goal::offset).
+enum class GoalKind { kAngle, kPose };
 
 /// Object state in the hand frame, relative to where it started.
 struct ObjectState {
@@ -64,6 +69,14 @@ class Task {
   virtual Goal default_goal() const = 0;
   /// The object's state expressed relative to the goal (paper §4, "goal-relative state").
   virtual ObjectState relative_to_goal(const ObjectState& s, const Goal& g) const = 0;
+  /// Whether the goal is an angle or a pose.
+  virtual GoalKind goal_kind() const = 0;
+  /// Whether the object can leave the hand, so that a cycle can end in a drop.
+  virtual bool can_drop() const = 0;
+  /// The goal as JSON, as in a goals file: {"angle"} or {"quat" (w, x, y, z), "pos"}.
+  nlohmann::json goal_json(const Goal& g) const;
+  /// The inverse of goal_json (not range-checked); throws AssetError naming the field.
+  Goal goal_from_json(const JsonReader& r) const;
 
  private:
   TaskConfig config_;
@@ -82,6 +95,8 @@ class KnobTask : public Task {
   void check_goal(const Goal& g) const override;
   Goal default_goal() const override;
   ObjectState relative_to_goal(const ObjectState& s, const Goal& g) const override;
+  GoalKind goal_kind() const override;
+  bool can_drop() const override;
 };
 
 /// Free ball in the hand: error scale*||x - xbar|| + ||log(thetabar^-1 theta)|| (paper §4.3, §5.2).
@@ -97,6 +112,8 @@ class BallTask : public Task {
   void check_goal(const Goal& g) const override;
   Goal default_goal() const override;
   ObjectState relative_to_goal(const ObjectState& s, const Goal& g) const override;
+  GoalKind goal_kind() const override;
+  bool can_drop() const override;
 };
 
 /// Angle (rad, in [0, pi]) of the rotation taking a to b: ||log(a^-1 b)|| (paper §4).

@@ -114,6 +114,37 @@ TEST(KnobTask, RelativeToGoalIsARotationAboutTheHinge) {
   EXPECT_NEAR(rotation_angle_between(r.orientation, about(0.7, t.config().hinge_axis)), 0, 1e-7);
 }
 
+// The goal codec of each kind round-trips exactly, and a malformed field is named.
+TEST(Task, GoalJsonRoundTripsByGoalKind) {
+  const KnobTask k = knob();
+  EXPECT_EQ(k.goal_kind(), GoalKind::kAngle);
+  EXPECT_FALSE(k.can_drop());
+  Goal dial;
+  dial.angle = -1.2345678901234567;
+  const nlohmann::json dial_json = k.goal_json(dial);
+  EXPECT_EQ(dial_json, nlohmann::json({{"angle", dial.angle}}));
+  EXPECT_EQ(k.goal_from_json(JsonReader(dial_json, "goals.jsonl:1")).angle, dial.angle);
+
+  const BallTask b = ball();
+  EXPECT_EQ(b.goal_kind(), GoalKind::kPose);
+  EXPECT_TRUE(b.can_drop());
+  Goal pose;
+  pose.rotation = about(0.7, Eigen::Vector3d(1, -2, 0.5));
+  pose.offset = Eigen::Vector3d(0.004, -0.002, 0.001);
+  const Goal back = b.goal_from_json(JsonReader(b.goal_json(pose), "goals.jsonl:1"));
+  EXPECT_EQ(back.rotation.coeffs(), pose.rotation.coeffs());
+  EXPECT_EQ(back.offset, pose.offset);
+
+  try {
+    b.goal_from_json(
+        JsonReader(nlohmann::json({{"quat", {0, 0, 0, 0}}, {"pos", {0, 0, 0}}}), "goals.jsonl:3"));
+    FAIL() << "a zero quaternion was accepted";
+  } catch (const AssetError& e) {
+    EXPECT_NE(std::string(e.what()).find("quat"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("goals.jsonl:3"), std::string::npos) << e.what();
+  }
+}
+
 TEST(BallTask, ErrorWeighsPositionAndRotation) {
   const BallTask t = ball();
   ObjectState s;

@@ -223,7 +223,6 @@ uint64_t combined_state_hash(const std::vector<GoalResult>& results) {
 std::vector<Goal> load_goals_file(const std::string& path, const Task& task) {
   std::ifstream in(path);
   if (!in) throw AssetError(path, "", "cannot open file");
-  const bool knob = task.config().object_kind == ObjectKind::kHingedCylinder;
   std::vector<Goal> goals;
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
@@ -236,16 +235,7 @@ std::vector<Goal> load_goals_file(const std::string& path, const Task& task) {
       throw AssetError(where, "", std::string("invalid JSON: ") + e.what());
     }
     const JsonReader r(doc, where);
-    Goal g = task.default_goal();
-    if (knob) {
-      g.angle = r.at("angle").number();
-    } else {
-      const auto q = r.at("quat").numbers<4>();
-      const Eigen::Quaterniond rot(q[0], q[1], q[2], q[3]);
-      if (rot.norm() < 1e-9) r.at("quat").fail("expected a non-zero quaternion");
-      g.rotation = rot.normalized();
-      g.offset = r.at("pos").vector3();
-    }
+    const Goal g = task.goal_from_json(r);
     try {
       task.check_goal(g);
     } catch (const std::invalid_argument& e) {

@@ -7,7 +7,7 @@ PolicyState policy_state(const Simulation& sim, const Goal& goal) {
   const ObjectState rel = task.relative_to_goal(sim.object_state(), goal);
   PolicyState s;
   s.q = sim.joint_angles();
-  if (task.config().object_kind == ObjectKind::kHingedCylinder) {
+  if (task.goal_kind() == GoalKind::kAngle) {
     s.angle = rel.angle;
   } else {
     s.rotation = rel.orientation;

@@ -122,7 +122,7 @@ RolloutResult run_cycle(Simulation& sim, const SimSnapshot& start, const Goal& g
 
   r.object_after = sim.object_state();
   r.error_after = task.error(r.object_after, goal);
-  if (!r.dropped && !r.holding && task.config().object_kind == ObjectKind::kFreeSphere) {
+  if (!r.dropped && !r.holding && task.can_drop()) {
     // A release can fling the ball, which leaves the hand only after the cycle ended: look
     // ahead with the hand still and count that as a drop, then rewind to the cycle's end.
     const SimSnapshot end = sim.save();

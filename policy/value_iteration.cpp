@@ -156,7 +156,7 @@ void ValueIteration::step(TrainingRun& run) {
   row.error_after = replay.error_after;
   row.evaluations = optimum.evaluations;
 
-  if (replay.dropped && task.config().object_kind == ObjectKind::kFreeSphere) {
+  if (replay.dropped && task.can_drop()) {
     // Paper §5.2: states whose optimised cycle loses the ball leave S.
     run.entries.erase(run.entries.begin() + i);
     --run.sweep_size;

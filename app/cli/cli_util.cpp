@@ -23,12 +23,6 @@ nlohmann::json to_json(const ObjectState& s) {
       {"angular_velocity", vec(s.angular_velocity)}};
 }
 
-nlohmann::json to_json(const Goal& g, bool knob) {
-  if (knob) return {{"angle", g.angle}};
-  return {{"quat", {g.rotation.w(), g.rotation.x(), g.rotation.y(), g.rotation.z()}},
-          {"pos", vec(g.offset)}};
-}
-
 Assets load_cli_assets(const std::string& dir, const std::string& task) {
   return load_assets(dir.empty() ? default_assets_dir() : dir, task);
 }

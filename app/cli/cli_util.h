@@ -17,8 +17,6 @@ namespace fg::cli {
 
 /// JSON of an object state (hand frame, relative to the start).
 nlohmann::json to_json(const ObjectState& s);
-/// JSON of a goal for the given task kind.
-nlohmann::json to_json(const Goal& g, bool knob);
 /// JSON of one contact.
 nlohmann::json to_json(const Contact& c);
 

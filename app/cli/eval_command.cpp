@@ -66,10 +66,9 @@ int evaluate(const EvalOptions& o, nlohmann::json* report_out = nullptr) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const EvalSummary s = summarize(results);
 
-  const bool knob = assets.task->config().object_kind == ObjectKind::kHingedCylinder;
   nlohmann::json per_goal = nlohmann::json::array();
   for (const GoalResult& r : results) {
-    per_goal.push_back({{"goal", to_json(r.goal, knob)},
+    per_goal.push_back({{"goal", assets.task->goal_json(r.goal)},
                         {"success", r.success},
                         {"time_to_goal", r.time_to_goal},
                         {"cycles", r.cycles},

@@ -29,7 +29,7 @@ struct OptimizeOptions {
 };
 
 nlohmann::json progress_json(const Task& task, const RolloutResult& r, const Goal& goal) {
-  if (task.config().object_kind == ObjectKind::kHingedCylinder) {
+  if (task.goal_kind() == GoalKind::kAngle) {
     return {{"radians_toward_goal", r.error_before - r.error_after},
             {"angle_before", r.object_before.angle},
             {"angle_after", r.object_after.angle}};
@@ -68,7 +68,6 @@ int optimize(const OptimizeOptions& o) {
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  const bool knob = assets.task->config().object_kind == ObjectKind::kHingedCylinder;
   nlohmann::json terms = nlohmann::json::object();
   for (const auto& [name, value] : best.rollout.terms.named()) terms[name] = value;
   nlohmann::json phases = nlohmann::json::array();
@@ -79,7 +78,7 @@ int optimize(const OptimizeOptions& o) {
   }
   nlohmann::json out = {
       {"task", assets.task->name()},
-      {"goal", to_json(goal, knob)},
+      {"goal", assets.task->goal_json(goal)},
       {"objective", best.rollout.objective},
       {"terms", terms},
       {"progress", progress_json(*assets.task, best.rollout, goal)},
@@ -102,8 +101,9 @@ int optimize(const OptimizeOptions& o) {
     file.task = assets.task->name();
     file.coefficients = best.action;
     file.poses = decode_action(setup.basis, assets.hand, best.action);
-    file.provenance = {
-        {"goal", to_json(goal, knob)}, {"objective", best.rollout.objective}, {"seed", o.seed}};
+    file.provenance = {{"goal", assets.task->goal_json(goal)},
+                       {"objective", best.rollout.objective},
+                       {"seed", o.seed}};
     save_action_file(o.save, file);
   }
   if (o.json) {
@@ -112,8 +112,8 @@ int optimize(const OptimizeOptions& o) {
   }
   std::cout << "optimized one " << assets.task->name() << " cycle: objective "
             << best.rollout.objective << " after " << best.evaluations << " evaluations ("
-            << best.generations << " generations, " << stop_reason_name(best.stop) << ") in " << wall
-            << " s on " << threads << " threads\n"
+            << best.generations << " generations, " << stop_reason_name(best.stop) << ") in "
+            << wall << " s on " << threads << " threads\n"
             << "task error " << best.rollout.error_before << " -> " << best.rollout.error_after
             << (best.rollout.dropped ? " (DROPPED)" : "") << "\n";
   for (const auto& [name, value] : best.rollout.terms.named())

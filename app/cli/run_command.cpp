@@ -143,7 +143,6 @@ int run(const RunOptions& o) {
   }
 
   const Simulation& sim = episode.sim();
-  const bool knob = assets.task->config().object_kind == ObjectKind::kHingedCylinder;
   nlohmann::json contacts = nlohmann::json::array();
   for (const Contact& c : sim.contacts()) contacts.push_back(to_json(c));
   nlohmann::json forces = nlohmann::json::object();
@@ -154,7 +153,7 @@ int run(const RunOptions& o) {
       {"sim_seconds", sim.time()},
       {"steps", sim.steps()},
       {"wall_seconds", wall},
-      {"goal", to_json(episode.goal(), knob)},
+      {"goal", assets.task->goal_json(episode.goal())},
       {"object", to_json(sim.object_state())},
       {"task_error", episode.task_error()},
       {"grasp_quality", sim.grasp_quality()},
@@ -182,9 +181,9 @@ int run(const RunOptions& o) {
             << "task error " << episode.task_error() << ", grasp quality " << sim.grasp_quality()
             << " (max " << episode.stats().max_grasp_quality << "), " << sim.contacts().size()
             << " contacts, " << (episode.stats().dropped ? "DROPPED" : "in hand") << "\n";
-  if (knob)
-    std::cout << "knob angle " << sim.object_state().angle << " rad (goal " << episode.goal().angle
-              << ")\n";
+  if (assets.task->goal_kind() == GoalKind::kAngle)
+    std::cout << assets.task->name() << " angle " << sim.object_state().angle << " rad (goal "
+              << episode.goal().angle << ")\n";
   for (int f = 0; f < kNumFingers; ++f)
     std::cout << "  " << kFingerNames[f] << " force " << per_finger[f] << " N\n";
   if (sim.warnings().nan_resets > 0)

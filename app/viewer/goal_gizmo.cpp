@@ -79,7 +79,7 @@ GizmoFrame gizmo_frame(const Simulation& sim) {
   const TaskConfig& tc = sim.task().config();
   const BodyState& b = sim.initial_snapshot().bodies[kNumSegments];
   GizmoFrame f;
-  f.knob = tc.object_kind == ObjectKind::kHingedCylinder;
+  f.angle_goal = sim.task().goal_kind() == GoalKind::kAngle;
   f.hand_to_world = sim.hand_to_world();
   f.start_position = Eigen::Vector3d(b.position[0], b.position[1], b.position[2]);
   f.start_rotation =
@@ -92,7 +92,7 @@ GizmoFrame gizmo_frame(const Simulation& sim) {
   f.angle_max = tc.goal_angle_max;
   f.max_rotation = tc.goal_max_rotation;
   f.max_offset = tc.goal_max_offset;
-  if (f.knob) {
+  if (f.angle_goal) {
     // The hinge turns the dial about its local z; angle 0 is the dial's local x at the start.
     Ring& r = f.knob_ring;
     r.axis = (f.hand_to_world.linear() * tc.hinge_axis).normalized();
@@ -150,7 +150,7 @@ std::array<Eigen::Vector3d, 2> GoalGizmo::move_arrow(int i, const Goal& goal) co
 GizmoHandle GoalGizmo::pick(const Ray& ray, const Goal& goal, double metres_per_pixel) const {
   const double tol = kPickPixels * metres_per_pixel;
   Hit best;
-  if (frame_.knob) {
+  if (frame_.angle_goal) {
     // The marker wins over the ring it sits on.
     if (const auto t = intersect_sphere(ray, knob_marker(goal), kMarkerRadius + tol))
       return GizmoHandle::kKnobMarker;

@@ -43,7 +43,9 @@ enum class GizmoHandle {
 
 /// Fixed frame of a task's gizmo, taken from the simulation's start state (world frame).
 struct GizmoFrame {
-  bool knob = true;
+  /// The task's goal is an angle about the object's axis (a ring), else a pose (rings and
+  /// arrows); see GoalKind.
+  bool angle_goal = true;
   /// Hand frame in the world; ball rings and arrows follow its axes.
   Eigen::Isometry3d hand_to_world = Eigen::Isometry3d::Identity();
   /// Object at its start: position and rotation (cylinder: local z is the axis).

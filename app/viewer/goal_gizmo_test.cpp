@@ -14,7 +14,7 @@ constexpr double kDeg = M_PI / 180;
 
 GizmoFrame knob_frame() {
   GizmoFrame f;
-  f.knob = true;
+  f.angle_goal = true;
   f.start_position = Eigen::Vector3d(0, 0, 0.2);
   f.knob_ring.centre = Eigen::Vector3d(0, 0, 0.19);
   f.knob_ring.axis = Eigen::Vector3d::UnitZ();
@@ -124,7 +124,7 @@ TEST(KnobGizmo, RingAngleOfTheDialMatchesTheHingeAngle) {
 
 GizmoFrame ball_frame() {
   GizmoFrame f;
-  f.knob = false;
+  f.angle_goal = false;
   f.start_position = Eigen::Vector3d(0, 0, 0.3);
   f.object_radius = 0.033;
   f.max_rotation = M_PI / 2;

@@ -134,7 +134,7 @@ void demo_section(const Session& s, const DemoDriver& d) {
   if (d.seconds_held() > 0) {
     ImGui::TextColored(kOkColor, "inside the tolerance for %.2f / %.2f s", d.seconds_held(),
                        p.hold_seconds);
-  } else if (s.assets().task->config().object_kind == ObjectKind::kHingedCylinder) {
+  } else if (s.assets().task->goal_kind() == GoalKind::kAngle) {
     ImGui::TextColored(kDim, "reached after %.2f s within %.1f deg", p.hold_seconds,
                        p.success_rotation * kDeg);
   } else {
@@ -171,7 +171,7 @@ void phase_section(const Session& s) {
   ImGui::Text("cycles: %d", c.cycles);
   if (c.holding) {
     ImGui::TextColored(kOkColor, "holding at goal");
-  } else if (task.object_kind == ObjectKind::kHingedCylinder) {
+  } else if (s.assets().task->goal_kind() == GoalKind::kAngle) {
     ImGui::TextColored(kDim, "holds within %.1f deg of the goal",
                        task.goal_tolerance_rotation * kDeg);
   } else {
@@ -342,7 +342,7 @@ bool Panel::goal_section(Session& session) {
   const TaskConfig& tc = task.config();
   const Goal& goal = ep.goal();
   const ObjectState state = ep.sim().object_state();
-  const bool knob = tc.object_kind == ObjectKind::kHingedCylinder;
+  const bool knob = task.goal_kind() == GoalKind::kAngle;
   // Refresh the fields from the goal unless the user is typing in one.
   if (!editing_) {
     knob_deg_ = goal.angle * kDeg;

@@ -152,7 +152,7 @@ void add_hand(std::vector<DrawItem>& out, const Simulation& sim, bool transparen
 void add_object(std::vector<DrawItem>& out, const Simulation& sim, const GizmoFrame& frame) {
   const TaskConfig& tc = sim.task().config();
   const Eigen::Isometry3d pose = sim.object_pose();
-  if (frame.knob) {
+  if (frame.angle_goal) {
     DrawItem dial =
         item(Shape::kCylinder,
              model(pose, Vector3d(tc.object_radius, tc.object_radius, tc.object_height)), kDial);
@@ -192,7 +192,7 @@ void add_gizmo(std::vector<DrawItem>& out, const Episode& episode, const GoalGiz
   const GizmoFrame& fr = gizmo.frame();
   const Goal& goal = episode.goal();
   const auto hot = [&](GizmoHandle h) { return st.hovered == h || st.active == h; };
-  if (fr.knob) {
+  if (fr.angle_goal) {
     const Ring& ring = fr.knob_ring;
     out.push_back(
         gizmo_part(torus(ring, GoalGizmo::kTubeRadius, kGoal), hot(GizmoHandle::kKnobRing)));

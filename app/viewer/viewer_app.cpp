@@ -154,7 +154,7 @@ double App::window_height() const {
 
 double App::gizmo_metres_per_pixel() const {
   const GoalGizmo& g = session_->gizmo();
-  const Eigen::Vector3d at = g.frame().knob
+  const Eigen::Vector3d at = g.frame().angle_goal
                                  ? g.frame().knob_ring.centre
                                  : g.ball_goal_pose(session_->episode().goal()).translation();
   return camera_.metres_per_pixel(at, window_height());
@@ -420,14 +420,14 @@ void App::draw_overlay(float view_w) {
   if (!settings_.toggles.goal_gizmo) return;
   const GoalGizmo& g = session_->gizmo();
   const Goal& goal = session_->episode().goal();
-  const Eigen::Vector3d at =
-      g.frame().knob ? g.knob_marker(goal)
-                     : g.ball_goal_pose(goal).translation() +
-                           g.frame().hand_to_world.linear().col(2) * g.frame().object_radius * 1.35;
+  const Eigen::Vector3d at = g.frame().angle_goal ? g.knob_marker(goal)
+                                                  : g.ball_goal_pose(goal).translation() +
+                                                        g.frame().hand_to_world.linear().col(2) *
+                                                            g.frame().object_radius * 1.35;
   const auto px = camera_.project(at, view_width(), window_height());
   if (!px || px->x() < 0 || px->x() > view_w) return;
   char label[48];
-  if (g.frame().knob) {
+  if (g.frame().angle_goal) {
     std::snprintf(label, sizeof label, "goal %.0f deg", goal.angle * 180 / M_PI);
   } else {
     std::snprintf(label, sizeof label, "goal");
