@@ -19,6 +19,7 @@ add_library(fg_policy
   rollout.cpp
   rollout_pool.cpp
   soak.cpp
+  task_sections.cpp
   value_iteration.cpp
 )
 target_include_directories(fg_policy PUBLIC ${PROJECT_SOURCE_DIR})

@@ -212,12 +212,24 @@ TEST_F(CliTest, OutOfRangeTaskValuesAreRefusedAtLoad) {
   }
 }
 
-// `run` does not read the optimizer section: `optimize` does, before any rollout.
+// Every command checks every section of the task file as it starts: `optimize` reads the
+// optimizer section, and `run`, which does not use it, refuses it too.
 TEST_F(CliTest, OutOfRangeOptimizerSigmaIsRefusedAtLoad) {
   edit("tasks/knob.json", [](json& d) { d["optimizer"]["sigma"] = 1e308; });
   expect_one_line_error(run({"optimize", "--assets", assets_.string(), "--task", "knob",
                              "--generations", "1", "--threads", "1"}),
                         {"knob.json", "optimizer.sigma", "expected a number in"});
+  expect_one_line_error(run_on_copy(), {"knob.json", "optimizer.sigma", "expected a number in"});
+}
+
+// A bad section that only training reads (dataset aggregation) is reported by `run` and
+// `eval` at start.
+TEST_F(CliTest, BadSectionIsReportedByEveryCommand) {
+  edit("tasks/ball.json", [](json& d) { d["aggregate"]["rounds"] = 0; });
+  expect_one_line_error(run_on_copy("ball"), {"ball.json", "aggregate.rounds", "expected"});
+  expect_one_line_error(run({"eval", "--assets", assets_.string(), "--task", "ball", "--goals", "1",
+                             "--threads", "1"}),
+                        {"ball.json", "aggregate.rounds", "expected"});
 }
 
 TEST_F(CliTest, ThreadsBeyondTheLimitAreRefused) {

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "engine/hand_model.h"
+#include "policy/task_sections.h"
 
 namespace fg::cli {
 
@@ -24,7 +25,10 @@ nlohmann::json to_json(const ObjectState& s) {
 }
 
 Assets load_cli_assets(const std::string& dir, const std::string& task) {
-  return load_assets(dir.empty() ? default_assets_dir() : dir, task);
+  Assets assets = load_assets(dir.empty() ? default_assets_dir() : dir, task);
+  // Every section now, so a bad one fails every command at start.
+  (void)load_task_sections(assets.task->config());
+  return assets;
 }
 
 CLI::Option* add_threads_option(CLI::App& cmd, int& threads, const std::string& help) {

@@ -20,7 +20,8 @@ nlohmann::json to_json(const ObjectState& s);
 /// JSON of one contact.
 nlohmann::json to_json(const Contact& c);
 
-/// Assets of `task` from `dir`, or from the default assets folder when `dir` is empty.
+/// Assets of `task` from `dir`, or from the default assets folder when `dir` is empty, with
+/// every section of the task file checked (AssetError for the first bad one).
 Assets load_cli_assets(const std::string& dir, const std::string& task);
 
 /// Most worker threads a command accepts: far above any core count we run on, and a bound on

@@ -10,6 +10,7 @@
 #include "policy/learning_setup.h"
 #include "policy/policy_controller.h"
 #include "policy/pose_basis.h"
+#include "policy/task_sections.h"
 
 namespace fg::viewer {
 
@@ -18,7 +19,10 @@ namespace fs = std::filesystem;
 namespace {
 
 std::unique_ptr<Assets> load(const std::string& dir, const std::string& task) {
-  return std::make_unique<Assets>(load_assets(dir, task));
+  auto assets = std::make_unique<Assets>(load_assets(dir, task));
+  // Every section now, so a bad one is reported as the viewer starts or switches task.
+  (void)load_task_sections(assets->task->config());
+  return assets;
 }
 
 std::vector<std::string> list_policies(const std::string& assets_dir) {

@@ -1,0 +1,38 @@
+#pragma once
+// Every section of a task file, read and range-checked together, so that a bad section is
+// reported by every command as it starts (not only by the command that happens to read it):
+// the CLI's and the viewer's asset loading call load_task_sections once.
+
+#include <optional>
+
+#include "engine/gait_controller.h"
+#include "engine/perturbation.h"
+#include "engine/task_config.h"
+#include "policy/aggregation.h"
+#include "policy/cycle_optimizer.h"
+#include "policy/evaluation.h"
+#include "policy/objective.h"
+#include "policy/online_refinement.h"
+#include "policy/value_iteration.h"
+
+namespace fg {
+
+/// The typed sections of one task file.
+struct TaskSections {
+  ControllerParams controller;
+  PerturbParams perturb;
+  ObjectiveParams objective;
+  OptimizerParams optimizer;
+  LearningParams learning;
+  EvalParams eval;
+  /// Defaults when the file has no "refine" section.
+  RefineParams refine;
+  /// Only when the file has the optional "aggregate" section.
+  std::optional<AggregationParams> aggregation;
+};
+
+/// Reads every section of `task`; throws AssetError naming the file and field of the first
+/// bad one.
+TaskSections load_task_sections(const TaskConfig& task);
+
+}  // namespace fg
