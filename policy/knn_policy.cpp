@@ -11,18 +11,23 @@ namespace fg {
 namespace {
 
 // See KnnPolicy::neighbours: single-precision bounds are sound for record entries within
-// kBoundRange (rotations are unit, the ball's scaled offsets and the knob's angles are tens at
-// most, joints a few radians) with these margins.
+// kBoundRange (the ball's scaled offsets and the knob's angles are tens at most, joints a few
+// radians) and unit rotations, with these margins.
 constexpr double kBoundRange = 1e3;
 constexpr float kDotMargin = 1e-5f;
 constexpr double kBoundMargin = 1e-3;
 constexpr double kBoundRelativeMargin = 1e-5;
 
+/// Whether the bounds are sound for a record: every entry within kBoundRange and the rotation
+/// a unit quaternion to 2e-6 (policy files hold them to 1e-6), so that the coefficients' dot
+/// product is within kDotMargin of the normalised product's w.
 template <size_t N>
 bool in_bound_range(const std::array<double, N>& record) {
   for (double v : record)
     if (!(std::abs(v) <= kBoundRange)) return false;
-  return true;
+  const double norm_sq =
+      record[0] * record[0] + record[1] * record[1] + record[2] * record[2] + record[3] * record[3];
+  return std::abs(norm_sq - 1) <= 2e-6;
 }
 
 /// The bound record of a state: the columns of KnnPolicy::bound_columns_, in their order.

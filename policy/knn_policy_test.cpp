@@ -139,6 +139,23 @@ TEST(KnnPolicy, FarOutStatesGetTheExactNeighbours) {
   ASSERT_EQ(m.count, 2);
   EXPECT_EQ(m.index[0], 31);
   EXPECT_EQ(m.index[1], 32);
+
+  // A query whose quaternion is not unit (the exact angle normalises it; a dot product of the
+  // coefficients would overstate the angle).
+  KnnPolicy turned(1);
+  for (int i = 0; i < 40; ++i) {
+    PolicyState s;
+    s.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(0.05 * i, Eigen::Vector3d::UnitZ()));
+    s.q[0] = 0.02 * (i % 5);
+    turned.add(s, i, constant_action(i));
+  }
+  PolicyState half;
+  half.rotation = Eigen::Quaterniond(
+      0.5 * Eigen::Quaterniond(Eigen::AngleAxisd(0.61, Eigen::Vector3d::UnitZ())).coeffs());
+  std::vector<std::pair<double, int>> all;
+  for (int i = 0; i < turned.size(); ++i)
+    all.emplace_back(state_distance(half, turned.state(i)), i);
+  EXPECT_EQ(turned.neighbours(half).index[0], std::min_element(all.begin(), all.end())->second);
 }
 
 TEST(StateDistance, QuaternionPartIsTheRotationAngle) {
