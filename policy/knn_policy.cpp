@@ -42,6 +42,22 @@ std::array<double, 16> bound_record(const PolicyState& s, const Projection& proj
   return r;
 }
 
+/// Inserts (key, index) into the first `size` entries of keys/indices, sorted by key, which
+/// hold at most `capacity`: when full, the last entry drops out. Equal keys keep the earlier
+/// insertion first. The caller inserts only keys below the last one of a full list.
+template <typename Key>
+void insert_sorted(std::array<Key, kMaxNeighbours>& keys, std::array<int, kMaxNeighbours>& indices,
+                   int& size, int capacity, Key key, int index) {
+  int pos = size < capacity ? size++ : capacity - 1;
+  while (pos > 0 && keys[pos - 1] > key) {
+    keys[pos] = keys[pos - 1];
+    indices[pos] = indices[pos - 1];
+    --pos;
+  }
+  keys[pos] = key;
+  indices[pos] = index;
+}
+
 /// The single-precision bound above which a state cannot enter, for a k-th distance `limit`
 /// (infinite when the limit is beyond single precision: then nothing is skipped).
 float skip_threshold(double limit) {
@@ -147,14 +163,7 @@ Neighbours KnnPolicy::neighbours(const PolicyState& s) const {
   float worst_seed = std::numeric_limits<float>::infinity();
   for (int i = 0; i < count; ++i) {
     if (bound[i] >= worst_seed) continue;
-    int pos = seeded < k ? seeded++ : k - 1;
-    while (pos > 0 && seed_bound[pos - 1] > bound[i]) {
-      seed_bound[pos] = seed_bound[pos - 1];
-      seeds[pos] = seeds[pos - 1];
-      --pos;
-    }
-    seed_bound[pos] = bound[i];
-    seeds[pos] = i;
+    insert_sorted(seed_bound, seeds, seeded, k, bound[i], i);
     if (seeded == k) worst_seed = seed_bound[k - 1];
   }
   double limit = 0;
@@ -165,17 +174,8 @@ Neighbours KnnPolicy::neighbours(const PolicyState& s) const {
   for (int i = 0; i < count; ++i) {
     if (bound[i] > skip_from) continue;
     const double d = state_distance(s, states_[i]);
-    if (n.count == k) {
-      if (d >= dist[k - 1]) continue;
-    }
-    int pos = n.count < k ? n.count++ : k - 1;
-    while (pos > 0 && dist[pos - 1] > d) {
-      dist[pos] = dist[pos - 1];
-      n.index[pos] = n.index[pos - 1];
-      --pos;
-    }
-    dist[pos] = d;
-    n.index[pos] = i;
+    if (n.count == k && d >= dist[k - 1]) continue;
+    insert_sorted(dist, n.index, n.count, k, d, i);
     if (n.count == k && dist[k - 1] < limit) {
       limit = dist[k - 1];
       skip_from = skip_threshold(limit);
