@@ -18,6 +18,10 @@ add_library(fg_engine
   snapshot.cpp
   task.cpp
   task_config.cpp
+  tasks/ball.cpp
+  tasks/hinged_object.cpp
+  tasks/knob.cpp
+  tasks/registry.cpp
   world_config.cpp
 )
 target_include_directories(fg_engine PUBLIC ${PROJECT_SOURCE_DIR})

@@ -12,23 +12,6 @@
 
 namespace fg {
 
-namespace {
-
-template <class T>
-std::unique_ptr<Task> make_task(TaskConfig config) {
-  return std::make_unique<T>(std::move(config));
-}
-
-}  // namespace
-
-const std::vector<TaskEntry>& registered_tasks() {
-  static const std::vector<TaskEntry> tasks = {
-      {"knob", &make_task<KnobTask>},
-      {"ball", &make_task<BallTask>},
-  };
-  return tasks;
-}
-
 std::string registered_task_names() {
   std::string out;
   for (const TaskEntry& t : registered_tasks())

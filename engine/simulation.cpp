@@ -19,7 +19,7 @@ namespace {
 // Stable identity of a geom, so contact joints are created in the same order whatever order
 // ODE's space hands the pairs over in (it moves moved geoms to the front of its list).
 struct GeomTag {
-  enum Kind { kPalmGeom, kFloorGeom, kObjectGeom, kSegmentGeom } kind;
+  enum Kind { kPalmGeom, kFloorGeom, kObjectGeom, kSegmentGeom, kSceneryGeom } kind;
   int finger;
   int segment;
   int order;
@@ -57,8 +57,6 @@ Eigen::Matrix3d from_ode(const dReal* r) {
 
 Eigen::Vector3d vec(const dReal* v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
 
-double wrap_angle(double a) { return std::remainder(a, 2.0 * M_PI); }
-
 // Rotation taking a capsule's local z (ODE's capsule axis) onto the body's +x.
 const Eigen::Matrix3d kZToX =
     Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
@@ -72,13 +70,14 @@ struct Simulation::Impl {
   dThreadingImplementationID threading = nullptr;
   dGeomID palm = nullptr;
   dGeomID floor = nullptr;
+  std::unique_ptr<ObjectBody> object_body;
   dGeomID object_geom = nullptr;
   dBodyID object = nullptr;
-  dJointID hinge = nullptr;
   Eigen::Matrix3d object_start_rotation = Eigen::Matrix3d::Identity();
   std::array<dBodyID, kNumSegments> bodies{};
   std::array<dJointID, kNumSegments> joints{};  // per segment: universal (s = 0) or hinge
   std::array<GeomTag, kNumSegments + 3> tags{};
+  std::vector<GeomTag> scenery_tags;
   std::vector<Candidate> candidates;
   std::vector<dContactGeom> scratch;
   std::array<dJointFeedback, kMaxContacts> feedback{};
@@ -101,6 +100,9 @@ bool should_collide(const GeomTag& a, const GeomTag& b, bool self_collision) {
   const bool a_static = a.kind == K::kPalmGeom || a.kind == K::kFloorGeom;
   const bool b_static = b.kind == K::kPalmGeom || b.kind == K::kFloorGeom;
   if (a_static && b_static) return false;
+  // A task's scenery (a jar under its lid) meets the fingers only: the object is jointed to it.
+  if (a.kind == K::kSceneryGeom || b.kind == K::kSceneryGeom)
+    return a.kind == K::kSegmentGeom || b.kind == K::kSegmentGeom;
   if (a.kind == K::kSegmentGeom && b.kind == K::kSegmentGeom) {
     // Segments of one finger are jointed neighbours or too close to meet; skip them.
     if (a.finger == b.finger) return false;
@@ -211,39 +213,17 @@ void Simulation::build() {
   m.floor = dCreatePlane(m.space, 0, 0, 1, world_config_.floor_height);
   dGeomSetData(m.floor, tag(1, GeomTag::kFloorGeom, kPalm, -1));
 
-  // The object.
-  const TaskConfig& tc = task_.config();
-  m.object = dBodyCreate(m.world);
-  const Eigen::Vector3d object_pos = H * tc.object_position;
-  dBodySetPosition(m.object, object_pos.x(), object_pos.y(), object_pos.z());
-  dMass mass;
-  if (tc.object_kind == ObjectKind::kHingedCylinder) {
-    const Eigen::Vector3d axis = H.linear() * tc.hinge_axis;
-    m.object_start_rotation =
-        Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
-    m.object_geom = dCreateCylinder(m.space, tc.object_radius, tc.object_height);
-    dMassSetCylinderTotal(&mass, tc.object_mass, 3, tc.object_radius, tc.object_height);
-  } else {
-    m.object_start_rotation = H.linear();
-    m.object_geom = dCreateSphere(m.space, tc.object_radius);
-    dMassSetSphereTotal(&mass, tc.object_mass, tc.object_radius);
-  }
-  to_ode(m.object_start_rotation, r);
-  dBodySetRotation(m.object, r);
-  dBodySetMass(m.object, &mass);
-  dBodySetMaxAngularSpeed(m.object, kMaxAngularSpeed);
-  dGeomSetBody(m.object_geom, m.object);
+  // The object, built by its task.
+  ObjectBuildContext context;
+  context.world = m.world;
+  context.space = m.space;
+  context.hand_to_world = H;
+  context.max_angular_speed = kMaxAngularSpeed;
+  m.object_body = task_.build_object(context);
+  m.object = m.object_body->body();
+  m.object_geom = m.object_body->geom();
+  m.object_start_rotation = m.object_body->start_rotation();
   dGeomSetData(m.object_geom, tag(2, GeomTag::kObjectGeom, kPalm, -1));
-  if (tc.object_kind == ObjectKind::kHingedCylinder) {
-    const Eigen::Vector3d axis = H.linear() * tc.hinge_axis;
-    m.hinge = dJointCreateHinge(m.world, nullptr);
-    dJointAttach(m.hinge, m.object, nullptr);
-    dJointSetHingeAnchor(m.hinge, object_pos.x(), object_pos.y(), object_pos.z());
-    dJointSetHingeAxis(m.hinge, axis.x(), axis.y(), axis.z());
-    // A velocity motor with zero target and bounded torque acts as dry hinge friction.
-    dJointSetHingeParam(m.hinge, dParamVel, 0);
-    dJointSetHingeParam(m.hinge, dParamFMax, tc.hinge_friction_torque);
-  }
 
   // Phalanges, built straight (q = 0) so every joint's zero is the straight finger.
   const JointVector zero = JointVector::Zero();
@@ -259,6 +239,7 @@ void Simulation::build() {
       to_ode(frame.linear(), r);
       dBodySetRotation(body, r);
       const double cylinder = seg.length - 2 * seg.radius;
+      dMass mass;
       dMassSetCapsuleTotal(&mass, seg.mass, 3, seg.radius, cylinder);
       to_ode(kZToX, r);
       dMassRotate(&mass, r);
@@ -290,6 +271,14 @@ void Simulation::build() {
       }
       m.joints[k] = joint;
     }
+  }
+
+  // Tagged last, so the tags of the hand and the object are the same for every task.
+  const std::vector<dGeomID> scenery = m.object_body->scenery();
+  m.scenery_tags.resize(scenery.size());
+  for (size_t i = 0; i < scenery.size(); ++i) {
+    m.scenery_tags[i] = GeomTag{GeomTag::kSceneryGeom, kPalm, -1, order++};
+    dGeomSetData(scenery[i], &m.scenery_tags[i]);
   }
 }
 
@@ -395,13 +384,6 @@ void Simulation::read_contacts() {
   }
 }
 
-void Simulation::update_knob_angle() {
-  if (!impl_->hinge) return;
-  const double raw = dJointGetHingeAngle(impl_->hinge);
-  knob_angle_ += wrap_angle(raw - knob_raw_angle_);
-  knob_raw_angle_ = raw;
-}
-
 bool Simulation::state_is_finite() const {
   auto finite_body = [](dBodyID b) {
     const dReal* p = dBodyGetPosition(b);
@@ -427,6 +409,7 @@ StepStatus Simulation::step() {
   ensure_ode_thread_data();
   Impl& m = *impl_;
   apply_targets();
+  m.object_body->before_step(world_config_.dt);
   collide();
   const int messages_before = ode_messages_on_this_thread();
   dWorldStep(m.world, world_config_.dt);
@@ -435,7 +418,7 @@ StepStatus Simulation::step() {
   dJointGroupEmpty(m.contact_group);
   ++steps_;
   time_ += world_config_.dt;
-  update_knob_angle();
+  m.object_body->after_step();
   if (!state_is_finite()) {
     ++warnings_.nan_resets;
     restore(initial_);
@@ -501,7 +484,7 @@ ObjectState Simulation::object_state() const {
   s.orientation = Eigen::Quaterniond(RT * world_rotation * H.linear()).normalized();
   s.linear_velocity = RT * vec(dBodyGetLinearVel(impl_->object));
   s.angular_velocity = RT * vec(dBodyGetAngularVel(impl_->object));
-  s.angle = knob_angle_;
+  s.angle = impl_->object_body->angle();
   return s;
 }
 
@@ -551,8 +534,7 @@ SimSnapshot Simulation::save() const {
   for (int i = 0; i < kNumJoints; ++i) s.targets[i] = targets_[i];
   s.time = time_;
   s.steps = steps_;
-  s.knob_angle = knob_angle_;
-  s.knob_raw_angle = knob_raw_angle_;
+  s.object = impl_->object_body->save();
   return s;
 }
 
@@ -571,8 +553,8 @@ void Simulation::restore(const SimSnapshot& s) {
       throw std::invalid_argument("snapshot has a non-finite value in body " + std::to_string(k));
     }
   }
-  if (!finite(s.targets) || !std::isfinite(s.knob_angle) || !std::isfinite(s.knob_raw_angle)) {
-    throw std::invalid_argument("snapshot has a non-finite target or knob angle");
+  if (!finite(s.targets) || !finite(s.object)) {
+    throw std::invalid_argument("snapshot has a non-finite target or object value");
   }
   auto restore_body = [](dBodyID b, const BodyState& in) {
     const dQuaternion q = {in.quaternion[0], in.quaternion[1], in.quaternion[2], in.quaternion[3]};
@@ -594,8 +576,7 @@ void Simulation::restore(const SimSnapshot& s) {
   impl_->targets_dirty = true;
   time_ = s.time;
   steps_ = s.steps;
-  knob_angle_ = s.knob_angle;
-  knob_raw_angle_ = s.knob_raw_angle;
+  impl_->object_body->restore(s.object);
   contacts_.clear();
   object_on_floor_ = false;
 }

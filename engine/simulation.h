@@ -118,7 +118,6 @@ class Simulation {
   void apply_targets();
   void collide();
   void read_contacts();
-  void update_knob_angle();
   bool state_is_finite() const;
 
   const HandModel& hand_;
@@ -130,8 +129,6 @@ class Simulation {
   bool object_on_floor_ = false;
   double time_ = 0;
   int64_t steps_ = 0;
-  double knob_angle_ = 0;
-  double knob_raw_angle_ = 0;
   SimSnapshot initial_;
   SimWarnings warnings_;
 };

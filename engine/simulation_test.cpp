@@ -14,6 +14,7 @@
 #include "engine/assets.h"
 #include "engine/episode.h"
 #include "engine/hand_kinematics.h"
+#include "engine/tasks/ball.h"
 
 namespace fg {
 namespace {

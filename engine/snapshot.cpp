@@ -1,6 +1,9 @@
 #include "engine/snapshot.h"
 
+#include <algorithm>
 #include <cstring>
+#include <tuple>
+#include <vector>
 
 namespace fg {
 
@@ -23,9 +26,40 @@ uint64_t snapshot_hash(const SimSnapshot& s) {
   mix(s.targets.data(), sizeof(s.targets));
   mix(&s.time, sizeof(s.time));
   mix(&s.steps, sizeof(s.steps));
-  mix(&s.knob_angle, sizeof(s.knob_angle));
-  mix(&s.knob_raw_angle, sizeof(s.knob_raw_angle));
+  mix(s.object.data(), sizeof(s.object));
   return h;
+}
+
+nlohmann::json snapshot_json(const SimSnapshot& s) {
+  std::vector<double> bodies;
+  for (const BodyState& b : s.bodies) {
+    bodies.insert(bodies.end(), b.position.begin(), b.position.end());
+    bodies.insert(bodies.end(), b.quaternion.begin(), b.quaternion.end());
+    bodies.insert(bodies.end(), b.linear_velocity.begin(), b.linear_velocity.end());
+    bodies.insert(bodies.end(), b.angular_velocity.begin(), b.angular_velocity.end());
+  }
+  return {{"bodies", bodies},
+          {"targets", std::vector<double>(s.targets.begin(), s.targets.end())},
+          {"object", std::vector<double>(s.object.begin(), s.object.end())}};
+}
+
+SimSnapshot snapshot_from_json(const JsonReader& r) {
+  SimSnapshot s;
+  const auto bodies = r.at("bodies").numbers<SimSnapshot::kMaxBodies * 13>();
+  size_t k = 0;
+  for (BodyState& b : s.bodies) {
+    for (double& v : b.position) v = bodies[k++];
+    for (double& v : b.quaternion) v = bodies[k++];
+    for (double& v : b.linear_velocity) v = bodies[k++];
+    for (double& v : b.angular_velocity) v = bodies[k++];
+  }
+  const auto targets = r.at("targets").numbers<kNumJoints>();
+  std::copy(targets.begin(), targets.end(), s.targets.begin());
+  // Checkpoints written before tasks owned their part call it "knob".
+  const char* object_key = r.has("object") || !r.has("knob") ? "object" : "knob";
+  const auto object = r.at(object_key).numbers<std::tuple_size<ObjectSnapshot>::value>();
+  std::copy(object.begin(), object.end(), s.object.begin());
+  return s;
 }
 
 }  // namespace fg

@@ -6,7 +6,10 @@
 #include <array>
 #include <cstdint>
 
+#include <nlohmann/json.hpp>
+
 #include "engine/hand_model.h"
+#include "engine/json_reader.h"
 
 namespace fg {
 
@@ -18,6 +21,10 @@ struct BodyState {
   std::array<double, 3> angular_velocity{};
 };
 
+/// What a task's object keeps beside its bodies, as plain numbers whose meaning its task defines
+/// (a hinge: the unwrapped angle and the last raw reading used to unwrap it).
+using ObjectSnapshot = std::array<double, 2>;
+
 /// The full simulation state. Saving or restoring costs a copy of ~17 bodies.
 struct SimSnapshot {
   static constexpr int kMaxBodies = kNumSegments + 1;
@@ -27,14 +34,19 @@ struct SimSnapshot {
   std::array<double, kNumJoints> targets{};
   double time = 0;
   int64_t steps = 0;
-  /// Knob: unwrapped angle and the last raw hinge reading used to unwrap it.
-  double knob_angle = 0;
-  double knob_raw_angle = 0;
+  /// The task's object's own numbers (ObjectBody::save), e.g. a hinge's unwrapped angle.
+  ObjectSnapshot object{};
 };
 
 static_assert(std::is_trivially_copyable<SimSnapshot>::value, "snapshots are copied as bytes");
 
 /// 64-bit FNV-1a hash of the snapshot's bytes (golden values in tests).
 uint64_t snapshot_hash(const SimSnapshot& s);
+
+/// The snapshot as JSON {"bodies" (13 numbers per body), "targets", "object"}, exact doubles.
+nlohmann::json snapshot_json(const SimSnapshot& s);
+/// The inverse of snapshot_json (not checked for finiteness: Simulation::restore refuses
+/// non-finite values); throws AssetError naming the field.
+SimSnapshot snapshot_from_json(const JsonReader& r);
 
 }  // namespace fg

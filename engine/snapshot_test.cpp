@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/asset_error.h"
 #include "engine/assets.h"
 #include "engine/simulation.h"
 
@@ -180,8 +181,40 @@ TEST(SnapshotHash, SeesEveryField) {
   EXPECT_TRUE(changed([](SimSnapshot& t) { t.targets[19] = 0.1; }));
   EXPECT_TRUE(changed([](SimSnapshot& t) { t.time = 0.017; }));
   EXPECT_TRUE(changed([](SimSnapshot& t) { t.steps = 1; }));
-  EXPECT_TRUE(changed([](SimSnapshot& t) { t.knob_angle = 1; }));
-  EXPECT_TRUE(changed([](SimSnapshot& t) { t.knob_raw_angle = 1; }));
+  EXPECT_TRUE(changed([](SimSnapshot& t) { t.object[0] = 1; }));
+  EXPECT_TRUE(changed([](SimSnapshot& t) { t.object[1] = 1; }));
+}
+
+// The JSON codec keeps every body, target and object number exactly; time and step count are
+// not part of it. Checkpoints written before the object's part was the task's call it "knob".
+TEST(SnapshotJson, RoundTripsExactlyAndReadsTheOldObjectKey) {
+  SimSnapshot s;
+  for (int k = 0; k < SimSnapshot::kMaxBodies; ++k) {
+    s.bodies[k].position = {0.1 * k, -1.0 / 3, 1e-17};
+    s.bodies[k].quaternion = {0.5, -0.5, 0.5, 0.5};
+    s.bodies[k].linear_velocity = {k * 1e-3, 2.0 / 7, -0.0};
+    s.bodies[k].angular_velocity = {3, -k * 0.25, 1.0 / 9};
+  }
+  for (int i = 0; i < kNumJoints; ++i) s.targets[i] = 0.05 * i - 0.3;
+  s.object = {12.566370614359172, -0.12345678901234567};
+  const nlohmann::json j = snapshot_json(s);
+  const SimSnapshot back = snapshot_from_json(JsonReader(j, "checkpoint.json"));
+  for (int k = 0; k < SimSnapshot::kMaxBodies; ++k) {
+    EXPECT_EQ(back.bodies[k].position, s.bodies[k].position);
+    EXPECT_EQ(back.bodies[k].quaternion, s.bodies[k].quaternion);
+    EXPECT_EQ(back.bodies[k].linear_velocity, s.bodies[k].linear_velocity);
+    EXPECT_EQ(back.bodies[k].angular_velocity, s.bodies[k].angular_velocity);
+  }
+  EXPECT_EQ(back.targets, s.targets);
+  EXPECT_EQ(back.object, s.object);
+
+  nlohmann::json old = j;
+  old["knob"] = old["object"];
+  old.erase("object");
+  EXPECT_EQ(snapshot_from_json(JsonReader(old, "old.json")).object, s.object);
+  nlohmann::json broken = j;
+  broken["object"] = {1.0};
+  EXPECT_THROW(snapshot_from_json(JsonReader(broken, "broken.json")), AssetError);
 }
 
 }  // namespace

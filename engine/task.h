@@ -1,7 +1,8 @@
 #pragma once
-// A task: what the object's state means, how far it is from a goal (paper §4.3, §5.1, §5.2),
-// when it has been dropped, and which goals are allowed. Tasks hold no simulation state; the
-// object itself is built by Simulation from the TaskConfig.
+// A task: its object, what the object's state means, how far it is from a goal (paper §4.3,
+// §5.1, §5.2), when it has been dropped, and which goals are allowed. Each task is one file pair
+// in engine/tasks/, registered in engine/tasks/registry.cpp. Tasks hold no simulation state: the
+// object a task builds into each Simulation (ObjectBody) keeps its own.
 
 #include <memory>
 #include <random>
@@ -11,6 +12,7 @@
 #include <Eigen/Geometry>
 
 #include "engine/json_reader.h"
+#include "engine/object_body.h"
 #include "engine/task_config.h"
 
 namespace fg {
@@ -37,6 +39,14 @@ struct ObjectState {
   double angle = 0;
   Eigen::Vector3d linear_velocity = Eigen::Vector3d::Zero();
   Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();
+};
+
+/// The object part of a policy state (paper §4): goal-relative, in the units of the state
+/// distance (angle and rotation in rad, position scaled to be commensurate with them).
+struct ObjectFeatures {
+  double angle = 0;
+  Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
 };
 
 /// Task behaviour shared by the CLI, the viewer and the learner.
@@ -67,8 +77,10 @@ class Task {
   virtual void check_goal(const Goal& g) const = 0;
   /// The goal used when none is given.
   virtual Goal default_goal() const = 0;
-  /// The object's state expressed relative to the goal (paper §4, "goal-relative state").
-  virtual ObjectState relative_to_goal(const ObjectState& s, const Goal& g) const = 0;
+  /// The goal-relative features the policy is indexed by (paper §4).
+  virtual ObjectFeatures policy_features(const ObjectState& s, const Goal& g) const = 0;
+  /// Builds the object into a simulation's world at its start state.
+  virtual std::unique_ptr<ObjectBody> build_object(const ObjectBuildContext& c) const = 0;
   /// Whether the goal is an angle or a pose.
   virtual GoalKind goal_kind() const = 0;
   /// Whether the object can leave the hand, so that a cycle can end in a drop.
@@ -80,40 +92,6 @@ class Task {
 
  private:
   TaskConfig config_;
-};
-
-/// Dial on a hinge: error |phi_goal - phi| (paper §5.1).
-class KnobTask : public Task {
- public:
-  using Task::Task;
-  double error(const ObjectState& s, const Goal& g) const override;
-  double rotation_error(const ObjectState& s, const Goal& g) const override;
-  double position_error(const ObjectState& s, const Goal& g) const override;
-  double goal_ratio(const ObjectState& s, const Goal& g) const override;
-  bool dropped(const ObjectState& s) const override;
-  Goal sample_goal(std::mt19937_64& rng) const override;
-  void check_goal(const Goal& g) const override;
-  Goal default_goal() const override;
-  ObjectState relative_to_goal(const ObjectState& s, const Goal& g) const override;
-  GoalKind goal_kind() const override;
-  bool can_drop() const override;
-};
-
-/// Free ball in the hand: error scale*||x - xbar|| + ||log(thetabar^-1 theta)|| (paper §4.3, §5.2).
-class BallTask : public Task {
- public:
-  using Task::Task;
-  double error(const ObjectState& s, const Goal& g) const override;
-  double rotation_error(const ObjectState& s, const Goal& g) const override;
-  double position_error(const ObjectState& s, const Goal& g) const override;
-  double goal_ratio(const ObjectState& s, const Goal& g) const override;
-  bool dropped(const ObjectState& s) const override;
-  Goal sample_goal(std::mt19937_64& rng) const override;
-  void check_goal(const Goal& g) const override;
-  Goal default_goal() const override;
-  ObjectState relative_to_goal(const ObjectState& s, const Goal& g) const override;
-  GoalKind goal_kind() const override;
-  bool can_drop() const override;
 };
 
 /// Angle (rad, in [0, pi]) of the rotation taking a to b: ||log(a^-1 b)|| (paper §4).

@@ -17,6 +17,8 @@
 #include "engine/assets.h"
 #include "engine/json_reader.h"
 #include "engine/task_config.h"
+#include "engine/tasks/ball.h"
+#include "engine/tasks/knob.h"
 
 namespace fg {
 namespace {
@@ -101,17 +103,17 @@ TEST(KnobTask, GoalRange) {
   EXPECT_GT(hi, M_PI - 0.05);
 }
 
-TEST(KnobTask, RelativeToGoalIsARotationAboutTheHinge) {
+TEST(KnobTask, PolicyFeatureIsTheAngleStillToTurn) {
   const KnobTask t = knob();
   ObjectState s;
   s.angle = 0.9;
   s.position = Eigen::Vector3d(1e-7, 0, 0);
   Goal g;
   g.angle = 0.2;
-  const ObjectState r = t.relative_to_goal(s, g);
-  EXPECT_DOUBLE_EQ(r.angle, 0.7);
-  EXPECT_EQ(r.position, Eigen::Vector3d::Zero());
-  EXPECT_NEAR(rotation_angle_between(r.orientation, about(0.7, t.config().hinge_axis)), 0, 1e-7);
+  const ObjectFeatures f = t.policy_features(s, g);
+  EXPECT_DOUBLE_EQ(f.angle, 0.7);
+  EXPECT_EQ(f.position, Eigen::Vector3d::Zero());
+  EXPECT_EQ(f.rotation.coeffs(), Eigen::Quaterniond::Identity().coeffs());
 }
 
 // The goal codec of each kind round-trips exactly, and a malformed field is named.
@@ -206,7 +208,7 @@ TEST(BallTask, GoalRange) {
   }
 }
 
-TEST(BallTask, RelativeToGoalComposesWithTheGoal) {
+TEST(BallTask, PolicyFeaturesComposeWithTheGoal) {
   const BallTask t = ball();
   ObjectState s;
   s.position = Eigen::Vector3d(0.01, 0, 0);
@@ -214,11 +216,11 @@ TEST(BallTask, RelativeToGoalComposesWithTheGoal) {
   Goal g;
   g.offset = Eigen::Vector3d(0.004, 0, 0);
   g.rotation = about(0.3, Eigen::Vector3d(0, 0, 1));
-  const ObjectState r = t.relative_to_goal(s, g);
-  EXPECT_TRUE(r.position.isApprox(Eigen::Vector3d(0.006, 0, 0), 1e-12));
-  EXPECT_TRUE((r.orientation * g.rotation).isApprox(s.orientation, 1e-12));
-  // The relative state's distance to identity is the task's rotation error.
-  EXPECT_NEAR(rotation_angle_between(Eigen::Quaterniond::Identity(), r.orientation),
+  const ObjectFeatures r = t.policy_features(s, g);
+  EXPECT_TRUE(r.position.isApprox(t.config().position_scale * Eigen::Vector3d(0.006, 0, 0), 1e-12));
+  EXPECT_TRUE((r.rotation * g.rotation).isApprox(s.orientation, 1e-12));
+  // The relative rotation's distance to identity is the task's rotation error.
+  EXPECT_NEAR(rotation_angle_between(Eigen::Quaterniond::Identity(), r.rotation),
               t.rotation_error(s, g), 1e-9);
 }
 
@@ -232,9 +234,9 @@ TEST(BallTask, RelativeRotationIsTheSameForTheSameRollFromAnyGoal) {
     g.rotation = goal_rotation;
     ObjectState s;
     s.orientation = roll.conjugate() * goal_rotation;
-    const ObjectState r = t.relative_to_goal(s, g);
-    EXPECT_TRUE(r.orientation.isApprox(roll.conjugate(), 1e-12) ||
-                r.orientation.isApprox(Eigen::Quaterniond(-roll.conjugate().coeffs()), 1e-12));
+    const ObjectFeatures r = t.policy_features(s, g);
+    EXPECT_TRUE(r.rotation.isApprox(roll.conjugate(), 1e-12) ||
+                r.rotation.isApprox(Eigen::Quaterniond(-roll.conjugate().coeffs()), 1e-12));
   }
 }
 

@@ -3,16 +3,12 @@
 namespace fg {
 
 PolicyState policy_state(const Simulation& sim, const Goal& goal) {
-  const Task& task = sim.task();
-  const ObjectState rel = task.relative_to_goal(sim.object_state(), goal);
+  const ObjectFeatures f = sim.task().policy_features(sim.object_state(), goal);
   PolicyState s;
   s.q = sim.joint_angles();
-  if (task.goal_kind() == GoalKind::kAngle) {
-    s.angle = rel.angle;
-  } else {
-    s.rotation = rel.orientation;
-    s.position = task.config().position_scale * rel.position;
-  }
+  s.angle = f.angle;
+  s.rotation = f.rotation;
+  s.position = f.position;
   return s;
 }
 

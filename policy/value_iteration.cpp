@@ -199,37 +199,6 @@ void ValueIteration::step(TrainingRun& run) {
 
 namespace {
 
-nlohmann::json snapshot_json(const SimSnapshot& s) {
-  std::vector<double> bodies;
-  for (const BodyState& b : s.bodies) {
-    bodies.insert(bodies.end(), b.position.begin(), b.position.end());
-    bodies.insert(bodies.end(), b.quaternion.begin(), b.quaternion.end());
-    bodies.insert(bodies.end(), b.linear_velocity.begin(), b.linear_velocity.end());
-    bodies.insert(bodies.end(), b.angular_velocity.begin(), b.angular_velocity.end());
-  }
-  return {{"bodies", bodies},
-          {"targets", std::vector<double>(s.targets.begin(), s.targets.end())},
-          {"knob", {s.knob_angle, s.knob_raw_angle}}};
-}
-
-SimSnapshot snapshot_from(const JsonReader& r) {
-  SimSnapshot s;
-  const auto bodies = r.at("bodies").numbers<SimSnapshot::kMaxBodies * 13>();
-  size_t k = 0;
-  for (BodyState& b : s.bodies) {
-    for (double& v : b.position) v = bodies[k++];
-    for (double& v : b.quaternion) v = bodies[k++];
-    for (double& v : b.linear_velocity) v = bodies[k++];
-    for (double& v : b.angular_velocity) v = bodies[k++];
-  }
-  const auto targets = r.at("targets").numbers<kNumJoints>();
-  std::copy(targets.begin(), targets.end(), s.targets.begin());
-  const auto knob = r.at("knob").numbers<2>();
-  s.knob_angle = knob[0];
-  s.knob_raw_angle = knob[1];
-  return s;
-}
-
 template <class Vec>
 std::vector<double> list(const Vec& v) {
   return std::vector<double>(v.data(), v.data() + v.size());
@@ -291,7 +260,7 @@ TrainingRun load_training_run(const std::string& path) {
   for (size_t i = 0; i < entries.array_size(); ++i) {
     const JsonReader e = entries.at(i);
     TrainingEntry t;
-    t.snapshot = snapshot_from(e.at("snapshot"));
+    t.snapshot = snapshot_from_json(e.at("snapshot"));
     const JsonReader g = e.at("goal");
     t.goal.angle = g.at("angle").number();
     const auto gr = g.at("rotation").numbers<4>();

@@ -92,7 +92,7 @@ def main():
     for _ in range(16):  # 15 segments and the object: position, quaternion, velocities
         bodies += [0.0, 0.0, 0.1, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
     entry = {
-        "snapshot": {"bodies": bodies, "targets": pose["relaxed"], "knob": [0.5, 0.5]},
+        "snapshot": {"bodies": bodies, "targets": pose["relaxed"], "object": [0.5, 0.5]},
         "goal": {"angle": 1.0, "rotation": [1.0, 0.0, 0.0, 0.0], "offset": [0.0, 0.0, 0.0]},
         "feature": policy_state(states[0]["q"], states[0]["angle"]),
         "visited": True,

@@ -1,0 +1,129 @@
+#include "engine/tasks/ball.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include <ode/ode.h>
+
+namespace fg {
+
+double BallTask::error(const ObjectState& s, const Goal& g) const {
+  return config().position_scale * position_error(s, g) + rotation_error(s, g);
+}
+
+double BallTask::rotation_error(const ObjectState& s, const Goal& g) const {
+  return rotation_angle_between(g.rotation, s.orientation);
+}
+
+double BallTask::position_error(const ObjectState& s, const Goal& g) const {
+  return (s.position - g.offset).norm();
+}
+
+// Both parts must be within tolerance, as in the success test, so neither can be traded for the
+// other the way the weighted error trades them.
+double BallTask::goal_ratio(const ObjectState& s, const Goal& g) const {
+  return std::max(rotation_error(s, g) / config().goal_tolerance_rotation,
+                  position_error(s, g) / config().goal_tolerance_position);
+}
+
+bool BallTask::dropped(const ObjectState& s) const {
+  return !(s.position.norm() <= config().drop_distance);
+}
+
+Goal BallTask::sample_goal(std::mt19937_64& rng) const {
+  Goal g;
+  // Uniform axis on the sphere, angle uniform in [0, max]; offset uniform in the ball of radius
+  // max.
+  const double z = 2 * uniform01(rng) - 1;
+  const double phi = 2 * M_PI * uniform01(rng);
+  const double rxy = std::sqrt(std::max(0.0, 1 - z * z));
+  const Eigen::Vector3d axis(rxy * std::cos(phi), rxy * std::sin(phi), z);
+  g.rotation =
+      Eigen::Quaterniond(Eigen::AngleAxisd(config().goal_max_rotation * uniform01(rng), axis));
+  Eigen::Vector3d p;
+  do {
+    p = Eigen::Vector3d(2 * uniform01(rng) - 1, 2 * uniform01(rng) - 1, 2 * uniform01(rng) - 1);
+  } while (p.norm() > 1);
+  g.offset = config().goal_max_offset * p;
+  return g;
+}
+
+void BallTask::check_goal(const Goal& g) const {
+  const double angle = rotation_angle_between(Eigen::Quaterniond::Identity(), g.rotation);
+  std::ostringstream os;
+  if (!g.rotation.coeffs().allFinite() || !g.offset.allFinite()) {
+    os << "ball goal has a non-finite component";
+  } else if (angle > config().goal_max_rotation + 1e-9) {
+    os << "ball goal rotation " << angle << " rad exceeds the task's max_rotation "
+       << config().goal_max_rotation << " (" << config().source_file << ": goal)";
+  } else if (g.offset.norm() > config().goal_max_offset + 1e-12) {
+    os << "ball goal offset " << g.offset.norm() << " m exceeds the task's max_offset "
+       << config().goal_max_offset << " (" << config().source_file << ": goal)";
+  } else {
+    return;
+  }
+  throw std::invalid_argument(os.str());
+}
+
+Goal BallTask::default_goal() const {
+  Goal g;
+  g.rotation = config().goal_default_rotation;
+  g.offset = config().goal_default_offset;
+  return g;
+}
+
+// The sphere is symmetric, so what a cycle must still do is the rotation from the goal to the
+// ball in the hand frame, theta thetabar^-1. The paper's thetabar^-1 theta is that rotation seen
+// from the goal's body frame: its axis turns with the goal, so two states that need the same roll
+// look up to 180 degrees apart to the k-NN once the ball has left its start orientation. Both have
+// the same angle, the goal error.
+ObjectFeatures BallTask::policy_features(const ObjectState& s, const Goal& g) const {
+  ObjectFeatures f;
+  f.rotation = (s.orientation * g.rotation.conjugate()).normalized();
+  f.position = config().position_scale * (s.position - g.offset);
+  return f;
+}
+
+namespace {
+
+class SphereBody : public ObjectBody {
+ public:
+  SphereBody(const ObjectBuildContext& c, const TaskConfig& config) {
+    const Eigen::Isometry3d& H = c.hand_to_world;
+    const Eigen::Vector3d position = H * config.object_position;
+    body_ = dBodyCreate(c.world);
+    dBodySetPosition(body_, position.x(), position.y(), position.z());
+    geom_ = dCreateSphere(c.space, config.object_radius);
+    dMass mass;
+    dMassSetSphereTotal(&mass, config.object_mass, config.object_radius);
+    // The ball starts in the hand frame's orientation, so its identity is the hand's.
+    start_rotation_ = H.linear();
+    dMatrix3 r;
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) r[i * 4 + j] = start_rotation_(i, j);
+      r[i * 4 + 3] = 0;
+    }
+    dBodySetRotation(body_, r);
+    dBodySetMass(body_, &mass);
+    dBodySetMaxAngularSpeed(body_, c.max_angular_speed);
+    dGeomSetBody(geom_, body_);
+  }
+  ::dxBody* body() const override { return body_; }
+  ::dxGeom* geom() const override { return geom_; }
+  Eigen::Matrix3d start_rotation() const override { return start_rotation_; }
+
+ private:
+  dBodyID body_ = nullptr;
+  dGeomID geom_ = nullptr;
+  Eigen::Matrix3d start_rotation_;
+};
+
+}  // namespace
+
+std::unique_ptr<ObjectBody> BallTask::build_object(const ObjectBuildContext& c) const {
+  return std::make_unique<SphereBody>(c, config());
+}
+
+}  // namespace fg

@@ -1,0 +1,29 @@
+#pragma once
+// The ball (paper §5.2): a free sphere in the palm; the goal is an orientation and a position.
+
+#include "engine/task.h"
+
+namespace fg {
+
+/// Free ball in the hand: error scale*||x - xbar|| + ||log(thetabar^-1 theta)|| (paper §4.3, §5.2).
+class BallTask : public Task {
+ public:
+  using Task::Task;
+  double error(const ObjectState& s, const Goal& g) const override;
+  double rotation_error(const ObjectState& s, const Goal& g) const override;
+  double position_error(const ObjectState& s, const Goal& g) const override;
+  double goal_ratio(const ObjectState& s, const Goal& g) const override;
+  bool dropped(const ObjectState& s) const override;
+  Goal sample_goal(std::mt19937_64& rng) const override;
+  void check_goal(const Goal& g) const override;
+  Goal default_goal() const override;
+  /// Rotation theta thetabar^-1 from the goal to the ball in the hand frame, and the offset from
+  /// the goal times position_scale.
+  ObjectFeatures policy_features(const ObjectState& s, const Goal& g) const override;
+  /// A free sphere at its start position.
+  std::unique_ptr<ObjectBody> build_object(const ObjectBuildContext& c) const override;
+  GoalKind goal_kind() const override { return GoalKind::kPose; }
+  bool can_drop() const override { return true; }
+};
+
+}  // namespace fg

@@ -1,0 +1,112 @@
+#include "engine/tasks/hinged_object.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include <ode/ode.h>
+
+namespace fg {
+
+namespace {
+
+void to_ode(const Eigen::Matrix3d& m, dMatrix3 r) {
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) r[i * 4 + j] = m(i, j);
+    r[i * 4 + 3] = 0;
+  }
+}
+
+}  // namespace
+
+HingedCylinderBody::HingedCylinderBody(const ObjectBuildContext& c, const TaskConfig& config,
+                                       ::dxBody* carrier) {
+  const Eigen::Isometry3d& H = c.hand_to_world;
+  const Eigen::Vector3d position = H * config.object_position;
+  const Eigen::Vector3d axis = H.linear() * config.hinge_axis;
+  body_ = dBodyCreate(c.world);
+  dBodySetPosition(body_, position.x(), position.y(), position.z());
+  // The cylinder's local z is the hinge axis.
+  start_rotation_ =
+      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
+  geom_ = dCreateCylinder(c.space, config.object_radius, config.object_height);
+  dMass mass;
+  dMassSetCylinderTotal(&mass, config.object_mass, 3, config.object_radius, config.object_height);
+  dMatrix3 r;
+  to_ode(start_rotation_, r);
+  dBodySetRotation(body_, r);
+  dBodySetMass(body_, &mass);
+  dBodySetMaxAngularSpeed(body_, c.max_angular_speed);
+  dGeomSetBody(geom_, body_);
+  hinge_ = dJointCreateHinge(c.world, nullptr);
+  dJointAttach(hinge_, body_, carrier);
+  dJointSetHingeAnchor(hinge_, position.x(), position.y(), position.z());
+  dJointSetHingeAxis(hinge_, axis.x(), axis.y(), axis.z());
+  // A velocity motor with zero target and bounded torque acts as dry hinge friction.
+  dJointSetHingeParam(hinge_, dParamVel, 0);
+  set_friction_torque(config.hinge_friction_torque);
+}
+
+void HingedCylinderBody::after_step() {
+  const double raw = dJointGetHingeAngle(hinge_);
+  angle_ += std::remainder(raw - raw_angle_, 2.0 * M_PI);
+  raw_angle_ = raw;
+}
+
+void HingedCylinderBody::restore(const ObjectSnapshot& s) {
+  angle_ = s[0];
+  raw_angle_ = s[1];
+}
+
+double HingedCylinderBody::angle_rate() const { return dJointGetHingeAngleRate(hinge_); }
+
+void HingedCylinderBody::set_friction_torque(double torque) {
+  dJointSetHingeParam(hinge_, dParamFMax, torque);
+}
+
+double AngleGoalTask::error(const ObjectState& s, const Goal& g) const {
+  return std::abs(g.angle - s.angle);
+}
+
+double AngleGoalTask::rotation_error(const ObjectState& s, const Goal& g) const {
+  return error(s, g);
+}
+
+double AngleGoalTask::position_error(const ObjectState&, const Goal&) const { return 0; }
+
+double AngleGoalTask::goal_ratio(const ObjectState& s, const Goal& g) const {
+  return error(s, g) / config().goal_tolerance_rotation;
+}
+
+bool AngleGoalTask::dropped(const ObjectState&) const { return false; }
+
+Goal AngleGoalTask::sample_goal(std::mt19937_64& rng) const {
+  Goal g;
+  g.angle = config().goal_angle_min +
+            (config().goal_angle_max - config().goal_angle_min) * uniform01(rng);
+  return g;
+}
+
+void AngleGoalTask::check_goal(const Goal& g) const {
+  if (!std::isfinite(g.angle) || g.angle < config().goal_angle_min ||
+      g.angle > config().goal_angle_max) {
+    std::ostringstream os;
+    os << name() << " goal angle " << g.angle << " rad is outside [" << config().goal_angle_min
+       << ", " << config().goal_angle_max << "] (" << config().source_file << ": goal)";
+    throw std::invalid_argument(os.str());
+  }
+}
+
+Goal AngleGoalTask::default_goal() const {
+  Goal g;
+  g.angle = config().goal_angle_default;
+  return g;
+}
+
+ObjectFeatures AngleGoalTask::policy_features(const ObjectState& s, const Goal& g) const {
+  ObjectFeatures f;
+  f.angle = s.angle - g.angle;
+  return f;
+}
+
+}  // namespace fg

@@ -1,0 +1,27 @@
+// The one list of tasks: a new task is its file pair in this folder, its data in
+// assets/tasks/<name>.json, and one line here.
+
+#include "engine/assets.h"
+#include "engine/tasks/ball.h"
+#include "engine/tasks/knob.h"
+
+namespace fg {
+
+namespace {
+
+template <class T>
+std::unique_ptr<Task> make_task(TaskConfig config) {
+  return std::make_unique<T>(std::move(config));
+}
+
+}  // namespace
+
+const std::vector<TaskEntry>& registered_tasks() {
+  static const std::vector<TaskEntry> tasks = {
+      {"knob", &make_task<KnobTask>},
+      {"ball", &make_task<BallTask>},
+  };
+  return tasks;
+}
+
+}  // namespace fg
