@@ -20,6 +20,7 @@ add_library(fg_engine
   task_config.cpp
   tasks/ball.cpp
   tasks/hinged_object.cpp
+  tasks/jar.cpp
   tasks/knob.cpp
   tasks/registry.cpp
   world_config.cpp

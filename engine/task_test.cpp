@@ -240,11 +240,12 @@ TEST(BallTask, RelativeRotationIsTheSameForTheSameRollFromAnyGoal) {
   }
 }
 
-TEST(RegisteredTasks, KnobThenBall) {
-  ASSERT_EQ(registered_tasks().size(), 2u);
+TEST(RegisteredTasks, KnobBallJar) {
+  ASSERT_EQ(registered_tasks().size(), 3u);
   EXPECT_STREQ(registered_tasks()[0].name, "knob");
   EXPECT_STREQ(registered_tasks()[1].name, "ball");
-  EXPECT_EQ(registered_task_names(), "knob, ball");
+  EXPECT_STREQ(registered_tasks()[2].name, "jar");
+  EXPECT_EQ(registered_task_names(), "knob, ball, jar");
   for (const TaskEntry& e : registered_tasks()) {
     const auto task = e.make(load_task_config(kAssets + "/tasks/" + e.name + ".json"));
     EXPECT_EQ(task->name(), e.name);

@@ -4,7 +4,8 @@
 if(FINGERGAIT_TESTS)
   # One gtest binary per <source>_test.cpp beside its source, so a new test file is picked up
   # without editing this list.
-  file(GLOB FG_ENGINE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+  file(GLOB FG_ENGINE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp
+       ${CMAKE_CURRENT_SOURCE_DIR}/tasks/*_test.cpp)
   foreach(source ${FG_ENGINE_TEST_SOURCES})
     get_filename_component(test ${source} NAME_WE)
     fg_add_test(${test} SOURCES ${source} LIBS fg_engine)

@@ -3,6 +3,7 @@
 
 #include "engine/assets.h"
 #include "engine/tasks/ball.h"
+#include "engine/tasks/jar.h"
 #include "engine/tasks/knob.h"
 
 namespace fg {
@@ -20,6 +21,7 @@ const std::vector<TaskEntry>& registered_tasks() {
   static const std::vector<TaskEntry> tasks = {
       {"knob", &make_task<KnobTask>},
       {"ball", &make_task<BallTask>},
+      {"jar", &make_task<JarTask>},
   };
   return tasks;
 }

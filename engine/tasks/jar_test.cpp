@@ -1,0 +1,101 @@
+// The jar lid: the thread moves the lid along its axis by the pitch per turn (against the
+// closed form), the friction rises toward the seat, and a bad thread field is named.
+
+#include "engine/tasks/jar.h"
+
+#include <cmath>
+#include <string>
+#include <utility>
+
+#include <gtest/gtest.h>
+
+#include "engine/asset_error.h"
+#include "engine/assets.h"
+#include "engine/episode.h"
+
+namespace fg {
+namespace {
+
+const std::string kAssets = FG_ASSETS_DIR;
+
+const JarTask& jar_of(const Assets& a) { return dynamic_cast<const JarTask&>(*a.task); }
+
+// Turns the lid with a torque about its axis for `steps` steps (a tangential push at the rim),
+// then lets the thread's friction stop it.
+void turn(Simulation& sim, const TaskConfig& c, double torque, int steps) {
+  const Eigen::Vector3d rim = c.object_radius * Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d tangent = c.hinge_axis.cross(rim).normalized();
+  for (int i = 0; i < steps; ++i) {
+    sim.push_object(tangent * (torque / c.object_radius) * sim.dt(), rim);
+    ASSERT_EQ(sim.step(), StepStatus::kOk);
+  }
+  for (int i = 0; i < 30; ++i) ASSERT_EQ(sim.step(), StepStatus::kOk);
+}
+
+TEST(JarTask, TheLidTravelsThePitchPerTurn) {
+  const Assets a = load_assets(kAssets, "jar");
+  const JarTask& task = jar_of(a);
+  const TaskConfig& c = task.config();
+  Episode episode(a, task.default_goal());
+  Simulation& sim = episode.sim();
+  // Fingers out of the way.
+  sim.set_hand_pose(a.poses.get("open"));
+  const double pitch = task.thread().pitch;
+  // Loosen about 2 turns, tighten past the start, tighten more, loosen a little.
+  for (const auto& [torque, steps] : {std::pair{0.04, 14}, {-0.04, 18}, {-0.04, 10}, {0.04, 8}}) {
+    turn(sim, c, torque, steps);
+    const ObjectState s = sim.object_state();
+    ASSERT_GT(std::abs(s.angle), 0.5);
+    // Closed form: travel = pitch * angle / (2 pi) along the hinge axis, nothing across it.
+    const double along = s.position.dot(c.hinge_axis);
+    EXPECT_NEAR(along, pitch * s.angle / (2 * M_PI), 2e-5) << "at angle " << s.angle;
+    EXPECT_NEAR(task.travel(s.angle), pitch * s.angle / (2 * M_PI), 1e-15);
+    EXPECT_LT((s.position - along * c.hinge_axis).norm(), 2e-5);
+  }
+}
+
+TEST(JarTask, FrictionRisesTowardTheSeat) {
+  const Assets a = load_assets(kAssets, "jar");
+  const JarTask& task = jar_of(a);
+  const JarThread& t = task.thread();
+  const double base = task.config().hinge_friction_torque;
+  EXPECT_DOUBLE_EQ(task.friction_torque(t.seat_angle), base + t.seat_torque);
+  EXPECT_DOUBLE_EQ(task.friction_torque(t.seat_angle - 1), base + t.seat_torque);
+  EXPECT_NEAR(task.friction_torque(t.seat_angle + t.seat_width), base + t.seat_torque / M_E, 1e-12);
+  double last = task.friction_torque(t.seat_angle);
+  for (double angle = t.seat_angle; angle < task.config().goal_angle_max; angle += 0.25) {
+    const double f = task.friction_torque(angle);
+    EXPECT_LE(f, last);
+    last = f;
+  }
+  EXPECT_LT(task.friction_torque(0), base + 1e-6);
+}
+
+TEST(JarTask, GoalsSpanTwoTurnsEitherWay) {
+  const Assets a = load_assets(kAssets, "jar");
+  EXPECT_EQ(a.task->goal_kind(), GoalKind::kAngle);
+  EXPECT_NEAR(a.task->config().goal_angle_max, 4 * M_PI, 1e-9);
+  EXPECT_NEAR(a.task->config().goal_angle_min, -4 * M_PI, 1e-9);
+  Goal g;
+  g.angle = 4.5 * M_PI;
+  EXPECT_THROW(a.task->check_goal(g), std::invalid_argument);
+}
+
+TEST(JarTask, ABadThreadFieldIsNamed) {
+  TaskConfig c = load_task_config(kAssets + "/tasks/jar.json");
+  c.document["thread"]["pitch"] = -0.003;
+  try {
+    JarTask task(c);
+    FAIL() << "a negative pitch loaded";
+  } catch (const AssetError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("jar.json"), std::string::npos) << what;
+    EXPECT_NE(what.find("thread.pitch"), std::string::npos) << what;
+  }
+  c = load_task_config(kAssets + "/tasks/jar.json");
+  c.document["thread"]["seat_angle"] = -1.0;  // inside the goal range
+  EXPECT_THROW(JarTask{c}, AssetError);
+}
+
+}  // namespace
+}  // namespace fg
