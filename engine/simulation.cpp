@@ -590,6 +590,19 @@ Eigen::Isometry3d Simulation::segment_pose(int f, int s) const {
   return t;
 }
 
+std::vector<SceneryCylinder> Simulation::scenery_cylinders() const {
+  std::vector<SceneryCylinder> out;
+  for (dGeomID g : impl_->object_body->scenery()) {
+    if (dGeomGetClass(g) != dCylinderClass) continue;
+    SceneryCylinder c;
+    dGeomCylinderGetParams(g, &c.radius, &c.length);
+    c.pose.linear() = from_ode(dGeomGetRotation(g));
+    c.pose.translation() = vec(dGeomGetPosition(g));
+    out.push_back(c);
+  }
+  return out;
+}
+
 Simulation::OdeHandles Simulation::ode_handles() const {
   return OdeHandles{impl_->world, impl_->space, impl_->contact_group};
 }

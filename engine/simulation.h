@@ -32,6 +32,13 @@ struct SimWarnings {
   int solver_messages = 0;
 };
 
+/// A static cylinder of the task's scenery (a jar), for drawing: capped, along its local z.
+struct SceneryCylinder {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  double radius = 0;
+  double length = 0;
+};
+
 /// Outcome of one step.
 enum class StepStatus { kOk, kResetAfterNaN };
 
@@ -93,6 +100,8 @@ class Simulation {
   Eigen::Isometry3d segment_pose(int f, int s) const;
   /// World pose of the object (cylinder: local z is the hinge axis).
   Eigen::Isometry3d object_pose() const;
+  /// The task's static scenery cylinders, world frame.
+  std::vector<SceneryCylinder> scenery_cylinders() const;
   /// Hand frame in the world.
   const Eigen::Isometry3d& hand_to_world() const { return task_.config().hand_to_world; }
   /// What went wrong so far.

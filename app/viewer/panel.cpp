@@ -367,6 +367,12 @@ bool Panel::goal_section(Session& session) {
     ImGui::TextColored(kCurrentColor, "current");
     ImGui::SameLine(84);
     ImGui::Text("%.1f deg   error %.1f deg", state.angle * kDeg, err * kDeg);
+    // A goal range of more than a turn (a jar lid) is easier to follow in turns.
+    if (tc.goal_angle_max - tc.goal_angle_min > 2 * M_PI + 1e-9) {
+      ImGui::SetCursorPosX(84);
+      ImGui::TextColored(kDim, "goal %+.2f turns, current %+.2f turns", goal.angle / (2 * M_PI),
+                         state.angle / (2 * M_PI));
+    }
   } else {
     ImGui::TextColored(kGoalColor, "goal");
     ImGui::SameLine(84);

@@ -17,6 +17,7 @@ const Vector4f kForearm(0.86f, 0.66f, 0.55f, 1.0f);
 const Vector4f kNail(0.97f, 0.84f, 0.80f, 1.0f);
 const Vector4f kDial(0.30f, 0.40f, 0.50f, 1.0f);
 const Vector4f kStand(0.55f, 0.57f, 0.60f, 1.0f);
+const Vector4f kScenery(0.72f, 0.80f, 0.82f, 1.0f);
 // Paper Fig. 4: current state in red, desired (goal) in yellow.
 const Vector4f kCurrent(0.88f, 0.16f, 0.12f, 1.0f);
 const Vector4f kGoal(1.0f, 0.82f, 0.10f, 1.0f);
@@ -152,6 +153,9 @@ void add_hand(std::vector<DrawItem>& out, const Simulation& sim, bool transparen
 void add_object(std::vector<DrawItem>& out, const Simulation& sim, const GizmoFrame& frame) {
   const TaskConfig& tc = sim.task().config();
   const Eigen::Isometry3d pose = sim.object_pose();
+  for (const SceneryCylinder& c : sim.scenery_cylinders())
+    out.push_back(
+        item(Shape::kCylinder, model(c.pose, Vector3d(c.radius, c.radius, c.length)), kScenery));
   if (frame.angle_goal) {
     DrawItem dial =
         item(Shape::kCylinder,

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -51,6 +52,26 @@ TEST(JarTask, TheLidTravelsThePitchPerTurn) {
     EXPECT_NEAR(along, pitch * s.angle / (2 * M_PI), 2e-5) << "at angle " << s.angle;
     EXPECT_NEAR(task.travel(s.angle), pitch * s.angle / (2 * M_PI), 1e-15);
     EXPECT_LT((s.position - along * c.hinge_axis).norm(), 2e-5);
+  }
+}
+
+TEST(JarTask, TheJarIsSceneryUnderTheLid) {
+  const Assets a = load_assets(kAssets, "jar");
+  const JarTask& task = jar_of(a);
+  Episode episode(a, task.default_goal());
+  const std::vector<SceneryCylinder> jars = episode.sim().scenery_cylinders();
+  ASSERT_EQ(jars.size(), 1u);
+  EXPECT_DOUBLE_EQ(jars[0].radius, task.thread().jar_radius);
+  EXPECT_DOUBLE_EQ(jars[0].length, task.thread().jar_height);
+  // Its axis is the lid's, and it lies on the far side of the lid from the palm.
+  const Eigen::Isometry3d lid = episode.sim().object_pose();
+  EXPECT_GT(std::abs(jars[0].pose.linear().col(2).dot(lid.linear().col(2))), 1 - 1e-12);
+  const Eigen::Vector3d axis = episode.sim().hand_to_world().linear() * task.config().hinge_axis;
+  EXPECT_NEAR((lid.translation() - jars[0].pose.translation()).dot(axis),
+              task.config().object_height / 2 + task.thread().jar_height / 2 + 0.001, 1e-12);
+  for (const char* other : {"knob", "ball"}) {
+    const Assets b = load_assets(kAssets, other);
+    EXPECT_TRUE(Episode(b, b.task->default_goal()).sim().scenery_cylinders().empty()) << other;
   }
 }
 
