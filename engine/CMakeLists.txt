@@ -2,6 +2,7 @@
 add_library(fg_engine
   asset_error.h
   assets.cpp
+  cycle_runner.cpp
   episode.cpp
   file_util.cpp
   goal_text.cpp

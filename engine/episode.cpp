@@ -8,9 +8,11 @@ Episode::Episode(const Assets& assets, const Goal& goal)
     : task_(*assets.task),
       sim_(assets.hand, assets.world, *assets.task, assets.start_pose()),
       goal_(goal),
-      params_(load_controller_params(assets.task->config())) {
+      runner_(sim_, load_controller_params(assets.task->config())) {
   task_.check_goal(goal_);
-  poses_.pose.fill(assets.start_pose());
+  GaitPoses hold;
+  hold.pose.fill(assets.start_pose());
+  runner_.begin_cycle(hold);
 }
 
 void Episode::set_targets(const JointVector& q) {
@@ -20,44 +22,41 @@ void Episode::set_targets(const JointVector& q) {
 
 void Episode::set_action_source(ActionSource source) {
   source_ = std::move(source);
-  controller_ = ControllerState{};
+  runner_.reset_controller();
   begin_cycle();
 }
 
-void Episode::begin_cycle() {
-  poses_ = source_(sim_, goal_);
-  sim_.set_targets(poses_.pose[static_cast<int>(Phase::kApproach)]);
-}
+void Episode::begin_cycle() { runner_.begin_cycle(source_(sim_, goal_)); }
 
 StepStatus Episode::step() {
-  const StepStatus status = sim_.step();
-  if (status == StepStatus::kResetAfterNaN) {
-    // The simulation went back to its start; so do the controller and the statistics.
-    stats_ = EpisodeStats{};
-    if (source_) {
-      controller_ = ControllerState{};
-      begin_cycle();
+  if (!source_) {
+    const StepStatus status = sim_.step();
+    if (status == StepStatus::kResetAfterNaN) {
+      stats_ = EpisodeStats{};
+      return status;
     }
+    record(sim_.grasp_quality(), sim_.object_state());
     return status;
   }
-  const double quality = sim_.grasp_quality();
-  const ObjectState object = sim_.object_state();
+  const CycleStep step = runner_.advance();
+  if (step.status == StepStatus::kResetAfterNaN) {
+    // The simulation went back to its start; so do the controller and the statistics.
+    stats_ = EpisodeStats{};
+    runner_.reset_controller();
+    begin_cycle();
+    return step.status;
+  }
+  record(step.quality, step.object);
+  if (runner_.update(step, goal_).cycle_completed) begin_cycle();
+  return step.status;
+}
+
+void Episode::record(double quality, const ObjectState& object) {
   stats_.max_grasp_quality = std::max(stats_.max_grasp_quality, quality);
   if (!stats_.dropped && task_.dropped(object)) {
     stats_.dropped = true;
     stats_.drop_time = sim_.time();
   }
-  if (source_) {
-    const ControllerInputs in{quality, sim_.joint_velocities().norm(),
-                              task_.goal_ratio(object, goal_), sim_.dt()};
-    const ControllerEvent e = update_controller(params_, in, controller_);
-    if (e.cycle_completed) {
-      begin_cycle();
-    } else if (e.transitioned) {
-      sim_.set_targets(poses_.pose[static_cast<int>(controller_.phase)]);
-    }
-  }
-  return status;
 }
 
 void Episode::set_goal(const Goal& goal) {
@@ -69,7 +68,7 @@ void Episode::reset() {
   sim_.restore(sim_.initial_snapshot());
   stats_ = EpisodeStats{};
   if (source_) {
-    controller_ = ControllerState{};
+    runner_.reset_controller();
     begin_cycle();
   }
 }
@@ -78,7 +77,7 @@ void Episode::restart_from(const SimSnapshot& s) {
   sim_.restore(s);
   stats_ = EpisodeStats{};
   if (source_) {
-    controller_ = ControllerState{};
+    runner_.reset_controller();
     begin_cycle();
   }
 }

@@ -6,6 +6,7 @@
 #include <functional>
 
 #include "engine/assets.h"
+#include "engine/cycle_runner.h"
 #include "engine/gait_controller.h"
 #include "engine/simulation.h"
 
@@ -52,25 +53,25 @@ class Episode {
   const EpisodeStats& stats() const { return stats_; }
   /// True while the gait controller drives the hand.
   bool controller_active() const { return static_cast<bool>(source_); }
-  const ControllerState& controller() const { return controller_; }
-  const ControllerParams& controller_params() const { return params_; }
+  const ControllerState& controller() const { return runner_.controller(); }
+  const ControllerParams& controller_params() const { return runner_.params(); }
   /// The poses of the current cycle.
-  const GaitPoses& current_poses() const { return poses_; }
+  const GaitPoses& current_poses() const { return runner_.poses(); }
   Simulation& sim() { return sim_; }
   const Simulation& sim() const { return sim_; }
   const Task& task() const { return task_; }
 
  private:
   void begin_cycle();
+  /// Updates the statistics from a step's grasp quality and object state.
+  void record(double quality, const ObjectState& object);
 
   const Task& task_;
   Simulation sim_;
   Goal goal_;
   EpisodeStats stats_;
-  ControllerParams params_;
-  ControllerState controller_;
+  CycleRunner runner_;
   ActionSource source_;
-  GaitPoses poses_;
 };
 
 }  // namespace fg

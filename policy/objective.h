@@ -4,9 +4,12 @@
 // section), which brings the terms to the same order of magnitude (paper §4.1).
 
 #include <array>
+#include <optional>
 #include <string>
 
+#include "engine/gait_controller.h"
 #include "engine/hand_model.h"
+#include "engine/simulation.h"
 #include "engine/task_config.h"
 
 namespace fg {
@@ -47,6 +50,35 @@ struct ObjectiveTerms {
   double total() const;
   /// Names and values in a fixed order, for reports.
   std::array<std::pair<const char*, double>, 9> named() const;
+};
+
+/// The terms of one cycle, accumulated step by step as the cycle runs (paper §4.2–4.5).
+class ObjectiveAccumulator {
+ public:
+  /// Scores toward grasp quality `quality_target` (Qbar) on `sim`'s hand and task.
+  ObjectiveAccumulator(const ObjectiveParams& weights, double quality_target,
+                       const Simulation& sim);
+  /// Adds the step just taken in `phase` with grasp quality `quality`: Lg every step, LQ and
+  /// LP during actuation, Lw during release.
+  void add_step(const Simulation& sim, Phase phase, double quality);
+  /// L0 (§4.2): the shortfall of the grasp quality `quality` when the approach ends.
+  void score_approach(double quality);
+  /// L0 so far (0 until the approach is scored).
+  double approach() const { return approach_; }
+  /// The scaled terms, given the task error after actuation, whether the object dropped and
+  /// V of the end state (none without a value function; ignored after a drop).
+  ObjectiveTerms terms(double error_after_actuation, bool dropped,
+                       std::optional<double> end_value) const;
+
+ private:
+  const ObjectiveParams& w_;
+  double quality_target_;
+  JointVector stiffness_;
+  double characteristic_length_;
+  double approach_ = 0;
+  double quality_shortfall_ = 0;
+  int actuation_steps_ = 0;
+  double participation_ = 0, release_wrench_ = 0, effort_ = 0, back_ = 0;
 };
 
 }  // namespace fg

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "engine/episode.h"
 #include "policy/learning_setup.h"
 
 namespace fg {
@@ -61,6 +62,43 @@ TEST(Rollout, ABallLeavingAfterTheCycleEndsIsADrop) {
 
   const RolloutResult resting = run_cycle(f.sim, f.sim.initial_snapshot(), far, f.poses, settings);
   EXPECT_FALSE(resting.dropped);
+}
+
+// Training and playback step through the same cycle runner: a rollout of a cycle ends in
+// exactly the state an episode driven by the same poses is in when its first cycle completes.
+TEST(Rollout, ACycleEndsWhereAnEpisodeCycleEnds) {
+  for (const char* task : {"knob", "ball"}) {
+    const Assets assets = load_assets(FG_ASSETS_DIR, task);
+    const LearningSetup setup = make_learning_setup(assets);
+    const GaitPoses poses = decode_action(setup.basis, assets.hand, setup.initial_action);
+    Goal far = assets.task->default_goal();
+    far.angle = 3.0;  // the knob far from its goal, so the cycle runs to its end
+    Simulation sim(assets.hand, assets.world, *assets.task, assets.start_pose());
+    RolloutSettings settings = setup.rollout;
+    const RolloutResult r = run_cycle(sim, sim.initial_snapshot(), far, poses, settings);
+    ASSERT_FALSE(r.holding) << task;
+
+    Episode episode(assets, far);
+    int calls = 0, steps = 0, steps_at_end = -1;
+    uint64_t end_hash = 0;
+    // The source is asked for the next cycle's poses the step the cycle completes, before the
+    // hand is retargeted: that is the state the rollout ends in.
+    episode.set_action_source([&](const Simulation& s, const Goal&) {
+      if (++calls == 2) {
+        end_hash = snapshot_hash(s.save());
+        steps_at_end = steps;
+      }
+      return poses;
+    });
+    while (calls < 2 && steps < 1000) {
+      episode.step();
+      ++steps;
+    }
+    ASSERT_FALSE(r.dropped) << task;
+    EXPECT_GT(r.steps, 10) << task;
+    EXPECT_EQ(steps_at_end + 1, r.steps) << task;
+    EXPECT_EQ(end_hash, snapshot_hash(sim.save())) << task;
+  }
 }
 
 }  // namespace
