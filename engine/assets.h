@@ -15,10 +15,12 @@ namespace fg {
 /// A task the program knows: its name and how to make it from its config file.
 struct TaskEntry {
   const char* name;
+  /// What its goal is, so goal options can name the task they imply.
+  GoalKind goal_kind;
   std::unique_ptr<Task> (*make)(TaskConfig config);
 };
 
-/// The registered tasks, in menu order (knob, ball).
+/// The registered tasks, in menu order (knob, ball, jar).
 const std::vector<TaskEntry>& registered_tasks();
 
 /// Comma-separated names of the registered tasks.

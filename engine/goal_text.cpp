@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/assets.h"
+
 namespace fg {
 
 std::vector<double> parse_number_list(const std::string& text, size_t n,
@@ -34,20 +36,43 @@ std::vector<double> parse_number_list(const std::string& text, size_t n,
   return out;
 }
 
+namespace {
+
+// The first registered task whose goal is of this kind (the options name a kind of goal).
+std::string first_task_of(GoalKind kind) {
+  for (const TaskEntry& t : registered_tasks()) {
+    if (t.goal_kind == kind) return t.name;
+  }
+  return "";
+}
+
+// The registered tasks whose goal is of this kind, as "a, b".
+std::string tasks_of(GoalKind kind) {
+  std::string out;
+  for (const TaskEntry& t : registered_tasks()) {
+    if (t.goal_kind == kind) out += (out.empty() ? "" : ", ") + std::string(t.name);
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string GoalText::implied_task() const {
-  if (!quat.empty() || !pos.empty()) return "ball";
-  return angle ? "knob" : "";
+  if (!quat.empty() || !pos.empty()) return first_task_of(GoalKind::kPose);
+  return angle ? first_task_of(GoalKind::kAngle) : "";
 }
 
 Goal GoalText::resolve(const Task& task, std::optional<uint64_t> random_seed) const {
   const bool knob = task.goal_kind() == GoalKind::kAngle;
   if (knob && (!quat.empty() || !pos.empty())) {
-    throw std::invalid_argument(
-        "--goal-quat/--goal-pos apply to the ball task; use --goal ANGLE for the knob");
+    throw std::invalid_argument("--goal-quat/--goal-pos apply to tasks with a pose goal (" +
+                                tasks_of(GoalKind::kPose) + "); use --goal ANGLE for the " +
+                                task.name());
   }
   if (!knob && angle)
-    throw std::invalid_argument(
-        "--goal applies to the knob task; use --goal-quat/--goal-pos for the ball");
+    throw std::invalid_argument("--goal applies to tasks with an angle goal (" +
+                                tasks_of(GoalKind::kAngle) +
+                                "); use --goal-quat/--goal-pos for the " + task.name());
   Goal g = task.default_goal();
   if (!given() && random_seed) {
     std::mt19937_64 rng(*random_seed);

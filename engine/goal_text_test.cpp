@@ -34,7 +34,7 @@ TEST(GoalText, GoalsForTheKnob) {
   EXPECT_NE(error_of(a, *knob.task).find("knob goal angle 99 rad is outside"), std::string::npos);
   a = GoalText{};
   a.quat = "1,0,0,0";
-  EXPECT_NE(error_of(a, *knob.task).find("apply to the ball task"), std::string::npos);
+  EXPECT_NE(error_of(a, *knob.task).find("apply to tasks with a pose goal (ball)"), std::string::npos);
 }
 
 TEST(GoalText, GoalsForTheBall) {
@@ -62,7 +62,7 @@ TEST(GoalText, GoalsForTheBall) {
   EXPECT_NE(error_of(a, *ball.task).find("exceeds the task's max_offset"), std::string::npos);
   a = GoalText{};
   a.angle = 1;
-  EXPECT_NE(error_of(a, *ball.task).find("--goal applies to the knob task"), std::string::npos);
+  EXPECT_NE(error_of(a, *ball.task).find("--goal applies to tasks with an angle goal (knob, jar)"), std::string::npos);
 }
 
 }  // namespace

@@ -19,9 +19,9 @@ std::unique_ptr<Task> make_task(TaskConfig config) {
 
 const std::vector<TaskEntry>& registered_tasks() {
   static const std::vector<TaskEntry> tasks = {
-      {"knob", &make_task<KnobTask>},
-      {"ball", &make_task<BallTask>},
-      {"jar", &make_task<JarTask>},
+      {"knob", GoalKind::kAngle, &make_task<KnobTask>},
+      {"ball", GoalKind::kPose, &make_task<BallTask>},
+      {"jar", GoalKind::kAngle, &make_task<JarTask>},
   };
   return tasks;
 }
