@@ -12,6 +12,8 @@
 
 namespace fg {
 
+std::string default_task_name() { return registered_tasks().front().name; }
+
 std::string registered_task_names() {
   std::string out;
   for (const TaskEntry& t : registered_tasks())

@@ -23,6 +23,9 @@ struct TaskEntry {
 /// The registered tasks, in menu order (knob, ball, jar).
 const std::vector<TaskEntry>& registered_tasks();
 
+/// The task commands use when none is given: the first registered one.
+std::string default_task_name();
+
 /// Comma-separated names of the registered tasks.
 std::string registered_task_names();
 

@@ -23,8 +23,8 @@ struct GoalText {
 
   /// True when any goal option was given.
   bool given() const { return angle.has_value() || !quat.empty() || !pos.empty(); }
-  /// The task the options are for ("knob" for --goal, "ball" for --goal-quat/--goal-pos), or
-  /// "" when none was given.
+  /// The task the options are for (the first registered task with an angle goal for --goal,
+  /// with a pose goal for --goal-quat/--goal-pos), or "" when none was given.
   std::string implied_task() const;
   /// The goal these options describe for `task`: explicit (an explicit ball goal leaves the part
   /// not given at the start: identity, zero), else drawn from the task's range with

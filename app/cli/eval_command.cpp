@@ -9,6 +9,7 @@
 
 #include "app/cli/cli_util.h"
 #include "app/cli/policy_option.h"
+#include "engine/assets.h"
 #include "policy/evaluation.h"
 
 namespace fg::cli {
@@ -16,7 +17,7 @@ namespace fg::cli {
 namespace {
 
 struct EvalOptions {
-  std::string task = "knob";
+  std::string task = default_task_name();
   std::string policy;
   int goals = 0;
   std::optional<uint64_t> seed;

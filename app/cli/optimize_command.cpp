@@ -17,7 +17,7 @@ namespace fg::cli {
 namespace {
 
 struct OptimizeOptions {
-  std::string task = "knob";
+  std::string task = default_task_name();
   uint64_t seed = 1;
   int threads = 0;
   int generations = 0;

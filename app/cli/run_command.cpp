@@ -24,7 +24,7 @@ namespace fg::cli {
 namespace {
 
 struct RunOptions {
-  std::string task = "knob";
+  std::string task = default_task_name();
   std::string pose;
   std::string targets;
   double seconds = 10.0;

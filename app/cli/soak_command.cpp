@@ -14,6 +14,7 @@
 
 #include "app/cli/cli_util.h"
 #include "app/cli/policy_option.h"
+#include "engine/assets.h"
 #include "policy/soak.h"
 
 namespace fg::cli {
@@ -26,7 +27,7 @@ constexpr double kMaxSoakSeconds = 1e6;
 constexpr double kMaxSamples = 1e5;
 
 struct SoakOptions {
-  std::string task = "knob";
+  std::string task = default_task_name();
   std::string policy;
   double seconds = 3600;
   double sample_every = 60;

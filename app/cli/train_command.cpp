@@ -20,7 +20,7 @@ namespace fg::cli {
 namespace {
 
 struct TrainOptions {
-  std::string task = "knob";
+  std::string task = default_task_name();
   std::string out;
   int states = 0;
   int sweeps = 0;

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "app/viewer/camera.h"
+#include "engine/assets.h"
 
 namespace fg::viewer {
 
@@ -31,7 +32,7 @@ struct ViewerSettings {
   OrbitCamera camera;
   ViewToggles toggles;
   double speed = 1.0;
-  std::string last_task = "knob";
+  std::string last_task = default_task_name();
 };
 
 /// $XDG_CONFIG_HOME/fingergait/viewer.json, else $HOME/.config/fingergait/viewer.json ("" if

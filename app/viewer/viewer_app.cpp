@@ -184,7 +184,7 @@ int App::run() {
   }
   std::string task = opts_.task;
   if (task.empty())
-    task = use_settings_ && is_registered(settings_.last_task) ? settings_.last_task : "knob";
+    task = use_settings_ && is_registered(settings_.last_task) ? settings_.last_task : default_task_name();
   if (!opts_.record.empty() && !program_in_path("ffmpeg")) {
     std::cerr << "fingergait: --record needs ffmpeg, which is not installed (Debian: apt-get "
                  "install ffmpeg)\n";
