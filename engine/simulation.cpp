@@ -9,6 +9,7 @@
 
 #include "engine/grasp_quality.h"
 #include "engine/hand_kinematics.h"
+#include "engine/ode_math.h"
 #include "engine/ode_runtime.h"
 #include "engine/pd_control.h"
 
@@ -41,21 +42,7 @@ constexpr int kMaxContacts = 512;
 // so the NaN/blow-up check after the step can reset it.
 constexpr double kMaxAngularSpeed = 1000.0;
 
-void to_ode(const Eigen::Matrix3d& m, dMatrix3 r) {
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) r[i * 4 + j] = m(i, j);
-    r[i * 4 + 3] = 0;
-  }
-}
-
-Eigen::Matrix3d from_ode(const dReal* r) {
-  Eigen::Matrix3d m;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) m(i, j) = r[i * 4 + j];
-  return m;
-}
-
-Eigen::Vector3d vec(const dReal* v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
+Eigen::Vector3d vec(const dReal* v) { return from_ode_vector(v); }
 
 // Rotation taking a capsule's local z (ODE's capsule axis) onto the body's +x.
 const Eigen::Matrix3d kZToX =

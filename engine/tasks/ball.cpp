@@ -7,6 +7,8 @@
 
 #include <ode/ode.h>
 
+#include "engine/ode_math.h"
+
 namespace fg {
 
 double BallTask::error(const ObjectState& s, const Goal& g) const {
@@ -101,10 +103,7 @@ class SphereBody : public ObjectBody {
     // The ball starts in the hand frame's orientation, so its identity is the hand's.
     start_rotation_ = H.linear();
     dMatrix3 r;
-    for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) r[i * 4 + j] = start_rotation_(i, j);
-      r[i * 4 + 3] = 0;
-    }
+    to_ode(start_rotation_, r);
     dBodySetRotation(body_, r);
     dBodySetMass(body_, &mass);
     dBodySetMaxAngularSpeed(body_, c.max_angular_speed);

@@ -6,18 +6,9 @@
 
 #include <ode/ode.h>
 
+#include "engine/ode_math.h"
+
 namespace fg {
-
-namespace {
-
-void to_ode(const Eigen::Matrix3d& m, dMatrix3 r) {
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) r[i * 4 + j] = m(i, j);
-    r[i * 4 + 3] = 0;
-  }
-}
-
-}  // namespace
 
 HingedCylinderBody::HingedCylinderBody(const ObjectBuildContext& c, const TaskConfig& config,
                                        ::dxBody* carrier) {

@@ -5,6 +5,7 @@
 #include <ode/ode.h>
 
 #include "engine/json_reader.h"
+#include "engine/ode_math.h"
 
 namespace fg {
 
@@ -26,12 +27,8 @@ class JarBody : public HingedCylinderBody {
         start_ - axis_ * (task.config().object_height / 2 + gap + t.jar_height / 2);
     jar_ = dCreateCylinder(c.space, t.jar_radius, t.jar_height);
     dGeomSetPosition(jar_, centre.x(), centre.y(), centre.z());
-    const Eigen::Matrix3d R = start_rotation();
     dMatrix3 r;
-    for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) r[i * 4 + j] = R(i, j);
-      r[i * 4 + 3] = 0;
-    }
+    to_ode(start_rotation(), r);
     dGeomSetRotation(jar_, r);
     place_carrier(0);
   }
