@@ -45,8 +45,8 @@ uint64_t snapshot_hash(const SimSnapshot& s);
 
 /// The snapshot as JSON {"bodies" (13 numbers per body), "targets", "object"}, exact doubles.
 nlohmann::json snapshot_json(const SimSnapshot& s);
-/// The inverse of snapshot_json (not checked for finiteness: Simulation::restore refuses
-/// non-finite values); throws AssetError naming the field.
+/// The inverse of snapshot_json; throws AssetError naming the field (a wrong count, a
+/// non-number; JSON holds no NaN or infinity).
 SimSnapshot snapshot_from_json(const JsonReader& r);
 
 }  // namespace fg

@@ -41,8 +41,10 @@ struct ObjectState {
   Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();
 };
 
-/// The object part of a policy state (paper §4): goal-relative, in the units of the state
-/// distance (angle and rotation in rad, position scaled to be commensurate with them).
+/// The object part of a policy state (paper §4), in the units of the state distance (angle and
+/// rotation in rad, position scaled to be commensurate with them); goal-relative where the task
+/// says so (every task's angle or rotation and the ball's position; the jar's position is where
+/// the lid is on its thread).
 struct ObjectFeatures {
   double angle = 0;
   Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();

@@ -31,8 +31,9 @@ class JarTask : public AngleGoalTask {
   explicit JarTask(TaskConfig config);
   /// The lid on its carrier, and the jar as scenery.
   std::unique_ptr<ObjectBody> build_object(const ObjectBuildContext& c) const override;
-  /// The angle still to turn and the lid's axial travel (which the angle alone would not tell
-  /// after many turns), scaled.
+  /// The angle still to turn (goal-relative) and, not goal-relative, the lid's axial travel
+  /// from its start, scaled: where on the thread the lid is, which sets its height and its
+  /// friction and which the angle still to turn does not tell.
   ObjectFeatures policy_features(const ObjectState& s, const Goal& g) const override;
   /// Axial travel of the lid at unwrapped angle `angle` (m): pitch * angle / 2 pi.
   double travel(double angle) const;
