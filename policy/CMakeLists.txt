@@ -4,11 +4,13 @@ add_library(fg_policy
   aggregation.cpp
   cluster.cpp
   cmaes.cpp
+  cycle_library.cpp
   cycle_optimizer.cpp
   cycle_planner.cpp
   evaluation.cpp
   knn_policy.cpp
   learning_setup.cpp
+  library_training.cpp
   objective.cpp
   online_refinement.cpp
   policy_controller.cpp
@@ -23,6 +25,7 @@ add_library(fg_policy
   value_iteration.cpp
 )
 target_include_directories(fg_policy PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(fg_policy SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR})
 target_link_libraries(fg_policy PUBLIC fg_engine Eigen3::Eigen Threads::Threads)
 if(MPI_CXX_FOUND)
   target_link_libraries(fg_policy PRIVATE MPI::MPI_CXX)

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "policy/policy_controller.h"
 #include "policy/policy_state.h"
 
 namespace fg {
@@ -94,8 +95,7 @@ ActionSource CyclePlanner::source() {
 
 GaitPoses CyclePlanner::next_poses(const Simulation& sim, const Goal& goal) {
   const SimSnapshot now = sim.save();
-  const GaitPoses stored =
-      decode_action(policy_.basis, assets_.hand, policy_.policy.action(policy_state(sim, goal)));
+  const GaitPoses stored = stored_poses(policy_, assets_.hand, sim, goal);
   std::unique_lock<std::mutex> lock(mutex_);
   ++stats_.cycles;
   GaitPoses chosen = stored;

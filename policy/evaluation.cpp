@@ -43,7 +43,8 @@ GoalResult run_goal(const Assets& assets, const ActionSource& source, const Goal
                     const EvalParams& p, uint64_t perturb_seed) {
   Episode episode(assets, goal);
   Perturber perturber(p.perturb, perturb_seed, assets.task->config().object_radius);
-  episode.set_action_source(source);
+  CycleRecorder recorder;
+  episode.set_action_source(p.record_cycles ? recorder.tap(source) : source);
   const Task& task = *assets.task;
   GoalResult r;
   r.goal = goal;
@@ -54,12 +55,15 @@ GoalResult run_goal(const Assets& assets, const ActionSource& source, const Goal
   for (int i = 0; i < steps && !episode.stats().dropped; ++i) {
     perturber.before_step(episode.sim());
     episode.step();
+    recorder.after_step(episode);
     const bool now = within_tolerance(task, p, episode.sim().object_state(), goal);
     if (now && !inside) r.time_to_goal = episode.sim().time();
     inside = now;
   }
   const ObjectState s = episode.sim().object_state();
   r.dropped = episode.stats().dropped;
+  recorder.finish(episode);
+  r.recorded = std::move(recorder.records());
   r.success = inside && !r.dropped;
   if (!r.success) r.time_to_goal = -1;
   r.cycles = episode.controller().cycles;
@@ -117,7 +121,7 @@ std::vector<GoalResult> evaluate_goals(const Assets& assets, const PolicyFile& p
 }
 
 GoalResult run_sequential_goal(Episode& episode, PolicyDriver& driver, Perturber& perturber,
-                               const Goal& goal, const EvalParams& p) {
+                               const Goal& goal, const EvalParams& p, CycleRecorder* recorder) {
   const Task& task = episode.task();
   const int pushes_before = perturber.pushes();
   const int nan_resets_before = episode.sim().warnings().nan_resets;
@@ -134,6 +138,7 @@ GoalResult run_sequential_goal(Episode& episode, PolicyDriver& driver, Perturber
   for (int i = 0; i < steps && !episode.stats().dropped; ++i) {
     perturber.before_step(episode.sim());
     episode.step();
+    if (recorder) recorder->after_step(episode);
     if (within_tolerance(task, p, episode.sim().object_state(), goal)) {
       if (inside_since < 0) inside_since = episode.sim().time();
       if (episode.sim().time() - inside_since >= p.hold_seconds - 1e-9) {
@@ -148,6 +153,11 @@ GoalResult run_sequential_goal(Episode& episode, PolicyDriver& driver, Perturber
   r.dropped = episode.stats().dropped;
   r.success = r.success && !r.dropped;
   r.time_to_goal = r.success ? inside_since - start : -1;
+  if (recorder) {
+    if (r.dropped) recorder->finish(episode);
+    r.recorded = std::move(recorder->records());
+    recorder->records().clear();
+  }
   r.cycles = episode.controller().cycles - cycles_before;
   r.final_rotation_error = task.rotation_error(s, goal);
   r.final_position_error = task.position_error(s, goal);
@@ -169,12 +179,17 @@ std::vector<GoalResult> evaluate_sequential(const Assets& assets, const PolicyFi
   if (goals.empty()) return results;
   Episode episode(assets, goals[0]);
   PolicyDriver driver(assets, policy, refine, PlannerClock::kBudgeted, threads);
-  episode.set_action_source(driver.source());
+  CycleRecorder recorder;
+  episode.set_action_source(p.record_cycles ? recorder.tap(driver.source()) : driver.source());
   // One stream of pushes over the whole sequence, as a user's hand would give them.
   Perturber perturber(p.perturb, goal_perturb_seed(p, 0), assets.task->config().object_radius);
   for (const Goal& goal : goals) {
-    results.push_back(run_sequential_goal(episode, driver, perturber, goal, p));
-    if (!results.back().success) break;
+    results.push_back(run_sequential_goal(episode, driver, perturber, goal, p,
+                                          p.record_cycles ? &recorder : nullptr));
+    if (results.back().success) continue;
+    if (!p.continue_after_failure) break;
+    // A dropped ball goes back to the start; a missed goal is left where it is.
+    if (results.back().dropped) episode.reset();
   }
   return results;
 }

@@ -9,6 +9,7 @@
 #include "engine/assets.h"
 #include "engine/episode.h"
 #include "engine/perturbation.h"
+#include "policy/cycle_library.h"
 #include "policy/cycle_planner.h"
 #include "policy/online_refinement.h"
 #include "policy/policy_driver.h"
@@ -27,6 +28,11 @@ struct EvalParams {
   PerturbParams perturb;
   /// Seed of the pushes; goal i's come from (perturb_seed, i).
   uint64_t perturb_seed = 1;
+  /// Record every cycle each goal ran (GoalResult::recorded).
+  bool record_cycles = false;
+  /// Sequential mode: go on to the next goal after a failed one (a dropped ball is put back at
+  /// the start) instead of ending the run.
+  bool continue_after_failure = false;
 };
 
 /// Reads the "eval" section of a task file.
@@ -55,6 +61,8 @@ struct GoalResult {
   uint64_t state_hash = 0;
   /// Pushes the object received during this goal.
   int pushes = 0;
+  /// With EvalParams::record_cycles: the cycles this goal ran and what they did.
+  std::vector<CycleRecord> recorded;
 };
 
 /// Summary over goals.
@@ -88,12 +96,15 @@ uint64_t goal_perturb_seed(const EvalParams& p, size_t goal_index);
 
 /// Sets `goal` on a running episode and steps until it has been held for `hold_seconds`, the
 /// object drops, or `seconds` pass; the figures (pushes, NaN resets, planner counts) are this
-/// goal's own. The episode's action source must be `driver`'s.
+/// goal's own. The episode's action source must be `driver`'s (tapped by `recorder` when one is
+/// given: the cycles that end during this goal go to GoalResult::recorded).
 GoalResult run_sequential_goal(Episode& episode, PolicyDriver& driver, Perturber& perturber,
-                               const Goal& goal, const EvalParams& p);
+                               const Goal& goal, const EvalParams& p,
+                               CycleRecorder* recorder = nullptr);
 
 /// Runs the goals one after another in one episode, moving to the next after `hold_seconds`
-/// inside the tolerance; a goal not reached in `seconds` ends the run.
+/// inside the tolerance; a goal not reached in `seconds` ends the run (unless
+/// `continue_after_failure`).
 std::vector<GoalResult> evaluate_sequential(const Assets& assets, const PolicyFile& policy,
                                             const std::vector<Goal>& goals,
                                             const EvalParams& params, int threads = 1,

@@ -99,7 +99,13 @@ RefinedCycle refine_cycle(RolloutPool& pool, const PolicyFile& policy, const Lea
   Simulation& sim = pool.simulation();
   sim.restore(start);
   const PolicyState feature = policy_state(sim, goal);
-  const ActionVector start_action = policy.policy.action(feature);
+  // The policy's stored action (its library's recorded cycle when it has one) is where the
+  // search starts.
+  const GaitPoses stored = stored_poses(policy, hand, sim, goal);
+  const ActionVector start_action =
+      policy.library.empty()
+          ? policy.policy.action(feature)
+          : encode_action(policy.basis, stored.pose[0], stored.pose[1], stored.pose[2]);
   RolloutSettings settings = setup.rollout;
   settings.value = policy_value_function(policy.policy);
   const std::vector<ScoredStart> starts = scored_starts(start, goal, params.jitter, seed);
@@ -118,7 +124,7 @@ RefinedCycle refine_cycle(RolloutPool& pool, const PolicyFile& policy, const Lea
   // a short search must never make a cycle worse, and when every moving cycle is predicted to
   // drop the ball, holding it in the start pose may still keep it.
   RefinedCycle best;
-  best.poses = decode_action(policy.basis, hand, start_action);
+  best.poses = stored;
   best.action = start_action;
   const std::vector<RolloutResult> fallback = score({best.poses, setup.cradle});
   best.rollout = fallback[0];

@@ -1,5 +1,6 @@
 // Learning-side costs: one rollout (a full gait cycle), a population of 60 on 1 and 2 threads,
-// and one k-NN policy query at the paper's ~350 states and beyond, and on the shipped ball policy.
+// one k-NN policy query at the paper's ~350 states and beyond and on the shipped ball policy,
+// and the shipped ball policy's choice among its recorded cycles.
 //   build/policy/policy_bench --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
@@ -126,6 +127,42 @@ void BM_ShippedBallPolicyVisitedQuery(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(file.policy.action(queries[i++ % queries.size()]));
 }
 BENCHMARK(BM_ShippedBallPolicyVisitedQuery)->Unit(benchmark::kMicrosecond);
+
+// The shipped ball policy's choice among its recorded cycles (policy/cycle_library.h) from
+// states its records started in (joints moved by 0.05 rad, the ball turned), for goals 60
+// degrees away: what every ball cycle pays when the policy has a library.
+void BM_ShippedBallLibraryChoice(benchmark::State& state) {
+  const Assets assets = load_assets(FG_ASSETS_DIR, "ball");
+  const PolicyFile file = load_policy_file(shipped_policy_path(assets), assets);
+  if (file.library.empty()) {
+    state.SkipWithError("the shipped ball policy has no cycle library");
+    return;
+  }
+  std::mt19937_64 rng(3);
+  struct Query {
+    JointVector q;
+    ObjectState object;
+    Goal goal;
+  };
+  std::vector<Query> queries;
+  for (int i = 0; i < 256; ++i) {
+    const CycleRecord& r = file.library.record(rng() % file.library.size());
+    Query query{r.q, ObjectState{}, Goal{}};
+    for (int j = 0; j < kNumJoints; ++j) query.q[j] += 0.05 * (2 * uniform01(rng) - 1);
+    query.object.position = r.position;
+    const Eigen::Vector3d axis =
+        Eigen::Vector3d(uniform01(rng) - 0.5, uniform01(rng) - 0.5, uniform01(rng) - 0.5);
+    query.goal.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(1.05, axis.normalized()));
+    queries.push_back(query);
+  }
+  state.counters["records"] = static_cast<double>(file.library.size());
+  size_t i = 0;
+  for (auto _ : state) {
+    const Query& query = queries[i++ % queries.size()];
+    benchmark::DoNotOptimize(file.library.choose(query.q, query.object, query.goal));
+  }
+}
+BENCHMARK(BM_ShippedBallLibraryChoice)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace fg

@@ -4,9 +4,16 @@
 
 namespace fg {
 
+GaitPoses stored_poses(const PolicyFile& policy, const HandModel& hand, const Simulation& sim,
+                       const Goal& goal) {
+  if (const std::optional<size_t> i = policy.library.choose(sim, goal))
+    return policy.library.record(*i).poses;
+  return decode_action(policy.basis, hand, policy.policy.action(policy_state(sim, goal)));
+}
+
 ActionSource policy_action_source(const PolicyFile& policy, const HandModel& hand) {
   return [&policy, &hand](const Simulation& sim, const Goal& goal) {
-    return decode_action(policy.basis, hand, policy.policy.action(policy_state(sim, goal)));
+    return stored_poses(policy, hand, sim, goal);
   };
 }
 

@@ -1,6 +1,7 @@
 #pragma once
-// Policy-driven episodes: at the start of every cycle the k-NN policy maps the goal-relative
-// state to an action, decoded with the basis the policy was trained with.
+// Policy-driven episodes: at the start of every cycle the policy maps the state to an action,
+// the recorded cycle its library chooses (policy/cycle_library.h) or the k-NN's goal-relative
+// action decoded with the basis the policy was trained with.
 
 #include "engine/episode.h"
 #include "policy/policy_file.h"
@@ -8,7 +9,12 @@
 
 namespace fg {
 
-/// An action source for Episode that queries `policy` (which must outlive it).
+/// The stored action of `policy` for the simulation's state and goal: the recorded cycle its
+/// library chooses, or, without a library, the k-NN's action decoded.
+GaitPoses stored_poses(const PolicyFile& policy, const HandModel& hand, const Simulation& sim,
+                       const Goal& goal);
+
+/// An action source for Episode with `policy`'s stored actions (`policy` must outlive it).
 ActionSource policy_action_source(const PolicyFile& policy, const HandModel& hand);
 
 /// V(s') for rollouts from a k-NN policy's values (0 for an empty one; it must outlive the

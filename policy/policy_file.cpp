@@ -33,8 +33,8 @@ namespace {
 
 // Sections of a task file that say how a trained policy is used, measured or extended, not
 // what it was trained on: editing them must not invalidate the policy.
-constexpr std::array<const char*, 5> kUnhashedTaskSections = {"refine", "planner", "eval",
-                                                              "aggregate", "perturb"};
+constexpr std::array<const char*, 6> kUnhashedTaskSections = {"refine",    "planner", "eval",
+                                                              "aggregate", "perturb", "library"};
 
 void hash_bytes(uint64_t& h, const std::string& bytes) {
   for (char c : bytes) {
@@ -96,7 +96,7 @@ void save_policy_file(const std::string& path, const PolicyFile& p) {
     entry["action"] = to_list(p.policy.stored_action(i));
     states.push_back(entry);
   }
-  const nlohmann::json doc = {
+  nlohmann::json doc = {
       {"format", kFormat},
       {"task", p.task},
       {"asset_hash", hex(p.asset_hash)},
@@ -108,6 +108,7 @@ void save_policy_file(const std::string& path, const PolicyFile& p) {
       {"training", p.training},
       {"states", states},
   };
+  if (!p.library.empty()) doc["cycles"] = cycle_library_json(p.library);
   write_file_atomically(path, doc.dump() + "\n");
 }
 
@@ -161,6 +162,13 @@ PolicyFile load_policy_file(const std::string& path, const Assets& assets) {
     p.policy.add(s, value, action);
   }
   if (root.has("training")) p.training = root.at("training").raw();
+  if (root.has("cycles")) {
+    if (!assets.task->config().document.contains("library"))
+      root.at("cycles").fail("recorded cycles need a \"library\" section in " +
+                             assets.task->config().source_file);
+    p.library.set_params(load_cycle_library_params(assets.task->config()));
+    add_cycle_library_json(root.at("cycles"), p.library);
+  }
   return p;
 }
 

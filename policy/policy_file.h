@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/assets.h"
+#include "policy/cycle_library.h"
 #include "policy/knn_policy.h"
 #include "policy/pose_basis.h"
 
@@ -20,6 +21,9 @@ struct PolicyFile {
   uint64_t asset_hash = 0;
   PoseBasis basis;
   KnnPolicy policy;
+  /// Recorded cycles (`train --library`); when not empty the stored actions come from here
+  /// instead of the k-NN (scored by the task's "library" section).
+  CycleLibrary library;
   /// How it was trained (command, seed, sweeps, wall time), kept as given.
   nlohmann::json training = nlohmann::json::object();
 };
@@ -31,7 +35,8 @@ uint64_t asset_hash(const Assets& assets);
 /// Writes the file atomically; throws std::runtime_error naming the path.
 void save_policy_file(const std::string& path, const PolicyFile& p);
 
-/// Reads and validates a policy for `assets`: format, task, asset hash, sizes, finite numbers.
+/// Reads and validates a policy for `assets`: format, task, asset hash, sizes, finite numbers;
+/// a policy with recorded cycles needs the task file's "library" section.
 /// Throws AssetError naming the file and what is wrong.
 PolicyFile load_policy_file(const std::string& path, const Assets& assets);
 

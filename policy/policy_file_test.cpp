@@ -122,5 +122,52 @@ TEST_F(PolicyFileTest, PolicyOfAnotherTaskIsRefused) {
   EXPECT_NE(e.find("task"), std::string::npos) << e;
 }
 
+CycleRecord test_record(double x) {
+  CycleRecord r;
+  r.q.setConstant(x);
+  r.q_end.setConstant(-x);
+  r.position = Eigen::Vector3d(0.001, 0.002, x / 100);
+  r.rotation = Eigen::Vector3d(0.1, x, 0.3);
+  r.shift = Eigen::Vector3d(-0.001, 0, 0.0005);
+  for (JointVector& p : r.poses.pose) p.setConstant(x + 1);
+  return r;
+}
+
+// The records come back as they were written; the scoring is the task file's, not the
+// policy's (it can be tuned without retraining).
+TEST_F(PolicyFileTest, RecordedCyclesRoundTripAndTakeTheirScoringFromTheTask) {
+  file.library.add(test_record(0.25));
+  file.library.add(test_record(0.5));
+  save_policy_file(path("lib.json"), file);
+  const PolicyFile back = load_policy_file(path("lib.json"), assets);
+  ASSERT_EQ(back.library.size(), 2u);
+  EXPECT_EQ(back.library.record(1).q, file.library.record(1).q);
+  EXPECT_EQ(back.library.record(1).rotation, file.library.record(1).rotation);
+  const CycleLibraryParams task = load_cycle_library_params(assets.task->config());
+  EXPECT_EQ(back.library.params().k, task.k);
+  EXPECT_EQ(back.library.params().distance_cost, task.distance_cost);
+}
+
+TEST_F(PolicyFileTest, RecordedCyclesNeedTheTasksLibrarySection) {
+  const fs::path copy = dir / "assets";
+  fs::create_directories(copy / "tasks");
+  for (const char* f : {"hand.json", "world.json", "poses.json"})
+    fs::copy_file(fs::path(FG_ASSETS_DIR) / f, copy / f);
+  nlohmann::json task = assets.task->config().document;
+  task.erase("library");
+  write((copy / "tasks" / "ball.json").string(), task.dump(2));
+  const Assets without = load_assets(copy.string(), "ball");
+  file.library.add(test_record(0.25));
+  save_policy_file(path("lib.json"), file);
+  std::string e;
+  try {
+    load_policy_file(path("lib.json"), without);
+  } catch (const AssetError& x) {
+    e = x.what();
+  }
+  EXPECT_NE(e.find("cycles"), std::string::npos) << e;
+  EXPECT_NE(e.find("\"library\" section"), std::string::npos) << e;
+}
+
 }  // namespace
 }  // namespace fg

@@ -13,6 +13,10 @@ TaskSections load_task_sections(const TaskConfig& task) {
   s.eval = load_eval_params(task);
   s.refine = load_refine_params(task);
   if (task.document.contains("aggregate")) s.aggregation = load_aggregation_params(task);
+  if (task.document.contains("library")) {
+    s.library = load_cycle_library_params(task);
+    s.library_training = load_library_training_params(task);
+  }
   return s;
 }
 

@@ -9,6 +9,7 @@
 #include "engine/perturbation.h"
 #include "engine/task_config.h"
 #include "policy/aggregation.h"
+#include "policy/cycle_library.h"
 #include "policy/cycle_optimizer.h"
 #include "policy/evaluation.h"
 #include "policy/objective.h"
@@ -29,6 +30,9 @@ struct TaskSections {
   RefineParams refine;
   /// Only when the file has the optional "aggregate" section.
   std::optional<AggregationParams> aggregation;
+  /// Only when the file has the optional "library" section.
+  std::optional<CycleLibraryParams> library;
+  std::optional<LibraryTrainingParams> library_training;
 };
 
 /// Reads every section of `task`; throws AssetError naming the file and field of the first

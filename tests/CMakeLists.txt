@@ -10,7 +10,8 @@ target_compile_definitions(cli_test PRIVATE
 # train killed with SIGKILL and resumed equals an uninterrupted run.
 fg_add_test(train_cli_test SOURCES train_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(train_cli_test fingergait)
-target_compile_definitions(train_cli_test PRIVATE FG_CLI_BINARY="$<TARGET_FILE:fingergait>")
+target_compile_definitions(train_cli_test PRIVATE FG_CLI_BINARY="$<TARGET_FILE:fingergait>"
+  FG_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 target_include_directories(train_cli_test PRIVATE ${PROJECT_SOURCE_DIR})
 
 # eval / run --policy with the shipped policies (lower bars than the measured ones).

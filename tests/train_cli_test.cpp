@@ -93,4 +93,54 @@ TEST_F(TrainCli, ResumeRefusesACheckpointOfAnotherSeed) {
   EXPECT_EQ(wait_exit(spawn(args)), 2);
 }
 
+// An assets copy whose ball "library" section grows a tiny library (a few goals per stage).
+std::string tiny_library_assets(const fs::path& dir) {
+  const fs::path copy = dir / "assets";
+  fs::copy(FG_ASSETS_DIR, copy, fs::copy_options::recursive);
+  const fs::path task = copy / "tasks" / "ball.json";
+  nlohmann::json doc = read_json(task.string());
+  nlohmann::json& l = doc["library"];
+  l["base_goals"] = 2;
+  l["planner_goals"] = 1;
+  l["rounds"] = 1;
+  l["goals_per_round"] = 2;
+  l["sequential_rounds"] = 1;
+  l["goals_per_sequence"] = 2;
+  std::ofstream(task) << doc.dump(2) << "\n";
+  return copy.string();
+}
+
+std::vector<std::string> library_args(const std::string& assets, const std::string& out) {
+  return {FG_CLI_BINARY, "train", "--task",    "ball",
+          "--assets",    assets,  "--library", assets + "/policies/ball.json",
+          "--seed",      "3",     "--threads", "2",
+          "--quiet",     "--out", out};
+}
+
+// `train --library`: killed after its first stage and resumed, it writes the library an
+// uninterrupted run writes; every stage is in the log.
+TEST_F(TrainCli, KilledAndResumedLibraryRunEqualsAnUninterruptedOne) {
+  const std::string assets = tiny_library_assets(dir);
+  const std::string a = (dir / "a.json").string(), b = (dir / "b.json").string();
+  ASSERT_EQ(wait_exit(spawn(library_args(assets, a))), 0);
+  EXPECT_EQ(curve_rows(a + ".library.csv"), 4);  // base, planner, round, sequential round
+
+  const pid_t pid = spawn(library_args(assets, b));
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!fs::exists(b + ".checkpoint.json") && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  kill(pid, SIGKILL);
+  ASSERT_EQ(wait_exit(pid), 128 + SIGKILL) << "the run finished before it could be killed";
+  ASSERT_FALSE(fs::exists(b));
+  std::vector<std::string> resume = library_args(assets, b);
+  resume.push_back("--resume");
+  ASSERT_EQ(wait_exit(spawn(resume)), 0);
+  const nlohmann::json pa = read_json(a), pb = read_json(b);
+  ASSERT_TRUE(pa.contains("cycles"));
+  EXPECT_GT(pa["cycles"]["records"].size(), 5u);
+  EXPECT_EQ(pa["cycles"], pb["cycles"]);
+  EXPECT_EQ(pa["states"], pb["states"]);
+  EXPECT_FALSE(fs::exists(b + ".checkpoint.json"));
+}
+
 }  // namespace

@@ -12,6 +12,7 @@
 #include "engine/file_util.h"
 #include "policy/aggregation.h"
 #include "policy/cluster.h"
+#include "policy/library_training.h"
 #include "policy/policy_file.h"
 #include "policy/value_iteration.h"
 
@@ -36,6 +37,8 @@ struct TrainOptions {
   int teacher_rounds = -1;
   int goals = 0;
   int goals_per_episode = 0;
+  /// Grow a cycle library on top of this trained policy instead of value iteration.
+  std::string library;
 };
 
 // Removes temporary files (OUT...tmp.<pid>) that a run killed while writing left behind.
@@ -137,8 +140,99 @@ int aggregate(const TrainOptions& o) {
   return 0;
 }
 
+// The training numbers and seed a library run was started with, to check a resume against.
+nlohmann::json library_run_settings(const TrainOptions& o, const LibraryTrainingParams& p) {
+  return {{"base", o.library},
+          {"seed", o.seed},
+          {"base_goals", p.base_goals},
+          {"planner_goals", p.planner_goals},
+          {"rounds", p.rounds},
+          {"goals_per_round", p.goals_per_round},
+          {"sequential_rounds", p.sequential_rounds},
+          {"goals_per_sequence", p.goals_per_sequence}};
+}
+
+nlohmann::json stage_json(const LibraryStage& s) {
+  return {{"stage", s.name},
+          {"goals", s.goals},
+          {"success_rate_nontrivial", s.success_rate_nontrivial},
+          {"drops", s.drops},
+          {"records", s.records},
+          {"seconds", s.seconds}};
+}
+
+// `train --library BASE`: grows a cycle library on top of a trained policy
+// (policy/library_training.h). The checkpoint is the policy so far with the stages done, saved
+// after every stage.
+int grow_library(const TrainOptions& o) {
+  if (cluster_size() > 1)
+    throw std::invalid_argument("train --library: runs in one process; start it without mpirun");
+  const Assets assets = load_cli_assets(o.assets, o.task);
+  // The library grows on the base's k-NN; cycles the base may have recorded are not kept.
+  PolicyFile base = load_policy_file(o.library, assets);
+  base.library = CycleLibrary();
+  const TaskConfig& task = assets.task->config();
+  if (!task.document.contains("library"))
+    throw AssetError(task.source_file, "library", "missing: train --library needs this section");
+  const LibraryTrainingParams params = load_library_training_params(task);
+  const int threads = resolve_threads(o.threads);
+  const std::string checkpoint = o.out + ".checkpoint.json";
+  const std::string log = o.out + ".library.csv";
+  clear_stale_temp_files(o.out);
+
+  const LibraryTrainer trainer(assets, base, params, load_refine_params(task), threads, o.seed);
+  const nlohmann::json settings = library_run_settings(o, params);
+  PolicyFile policy = trainer.start(load_cycle_library_params(task));
+  std::vector<LibraryStage> stages;
+  if (o.resume && std::filesystem::exists(checkpoint)) {
+    policy = load_policy_file(checkpoint, assets);
+    const nlohmann::json& run = policy.training.at("library_run");
+    if (run.at("settings") != settings)
+      throw std::invalid_argument(checkpoint +
+                                  ": was started with another base, seed or library section; "
+                                  "remove it or drop --resume");
+    for (const nlohmann::json& s : run.at("stages"))
+      stages.push_back({s.at("stage"), s.at("goals"), s.at("success_rate_nontrivial"),
+                        s.at("drops"), s.at("records"), s.at("seconds")});
+    std::cerr << "resuming " << checkpoint << " after " << stages.size() << " of "
+              << trainer.stages() << " stages\n";
+  }
+  while (static_cast<int>(stages.size()) < trainer.stages()) {
+    const int stage = static_cast<int>(stages.size());
+    stages.push_back(trainer.run_stage(stage, policy));
+    nlohmann::json done = nlohmann::json::array();
+    for (const LibraryStage& s : stages) done.push_back(stage_json(s));
+    policy.training["library_run"] = {{"settings", settings}, {"stages", done}};
+    save_policy_file(checkpoint, policy);
+    write_file_atomically(log, library_stages_csv(stages));
+    if (!o.quiet) {
+      const LibraryStage& s = stages.back();
+      std::cerr << "stage " << stage + 1 << "/" << trainer.stages() << " (" << s.name
+                << "): " << s.goals << " goals, " << s.success_rate_nontrivial * 100
+                << " % of the non-trivial ones, " << s.drops << " drops; " << s.records
+                << " records (" << policy.library.size() << " in all), " << s.seconds << " s\n";
+    }
+  }
+  double seconds = 0;
+  for (const LibraryStage& s : stages) seconds += s.seconds;
+  nlohmann::json library = policy.training["library_run"];
+  policy.training.erase("library_run");
+  library["records"] = policy.library.size();
+  library["threads"] = threads;
+  library["seconds"] = seconds;
+  policy.training["library"] = library;
+  save_policy_file(o.out, policy);
+  std::cout << "wrote " << o.out << ": " << policy.library.size() << " recorded cycles in "
+            << stages.size() << " stages, " << seconds << " s; log in " << log << "\n";
+  std::filesystem::remove(checkpoint);
+  return 0;
+}
+
 int train(const TrainOptions& o) {
+  if (!o.aggregate.empty() && !o.library.empty())
+    throw std::invalid_argument("train: give --aggregate or --library, not both");
   if (!o.aggregate.empty()) return aggregate(o);
+  if (!o.library.empty()) return grow_library(o);
   const Assets assets = load_cli_assets(o.assets, o.task);
   const LearningSetup setup = make_learning_setup(assets);
   LearningParams params = load_learning_params(assets.task->config());
@@ -251,6 +345,9 @@ void add_train_command(CLI::App& app, std::function<int()>& action) {
   cmd->add_option("--aggregate", opts->aggregate,
                   "Instead of value iteration: dataset aggregation (the task's \"aggregate\" "
                   "section) on top of this trained policy; writes OUT after every round");
+  cmd->add_option("--library", opts->library,
+                  "Instead of value iteration: grow a library of recorded cycles (the task's "
+                  "\"library\" section) on top of this trained policy");
   cmd->add_option("--rounds", opts->rounds, "With --aggregate: rounds (default: the task's)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--teacher-rounds", opts->teacher_rounds,

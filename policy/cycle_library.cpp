@@ -1,0 +1,338 @@
+#include "policy/cycle_library.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <map>
+#include <string>
+
+#include <nanoflann.hpp>
+
+#include "engine/task.h"
+
+namespace fg {
+
+namespace {
+
+// The grid records are kept on: fine next to the physics (a micron, a microradian), and a
+// number on it prints in at most 8 digits and reads back as the same double.
+constexpr double kGrid = 1e6;
+constexpr int kRecordNumbers = 2 * kNumJoints + 3 * 3 + 2;
+constexpr int kPoseNumbers = 3 * kNumJoints;
+
+double on_grid(double x) { return std::round(x * kGrid) / kGrid; }
+
+template <class Vec>
+void put_on_grid(Vec& v) {
+  for (int i = 0; i < v.size(); ++i) v[i] = on_grid(v[i]);
+}
+
+Eigen::Quaterniond from_rotation_vector(const Eigen::Vector3d& v) {
+  const double angle = v.norm();
+  if (angle == 0) return Eigen::Quaterniond::Identity();
+  return Eigen::Quaterniond(Eigen::AngleAxisd(angle, v / angle));
+}
+
+Eigen::Vector3d rotation_vector(const Eigen::Quaterniond& q) {
+  // The shorter way round, so the vector's length is the rotation angle in [0, pi].
+  const Eigen::AngleAxisd a(q.w() < 0 ? Eigen::Quaterniond(-q.coeffs()) : q);
+  return a.angle() * a.axis();
+}
+
+}  // namespace
+
+CycleLibraryParams load_cycle_library_params(const TaskConfig& task) {
+  const JsonReader l = JsonReader(task.document, task.source_file).at("library");
+  CycleLibraryParams p;
+  p.k = static_cast<int>(l.at("k").integer_in(1, 1024));
+  p.position_weight = l.at("position_weight").number_in(0, 1e5);
+  p.distance_cost = l.at("distance_cost").number_in(0, 1e3);
+  p.drop_cost = l.at("drop_cost").number_in(0, 1e6);
+  p.position_slack = l.at("position_slack").number_in(0, 1);
+  p.position_cost = l.at("position_cost").number_in(0, 1e6);
+  p.lookahead = static_cast<int>(l.at("lookahead").integer_in(0, 1024));
+  return p;
+}
+
+LibraryTrainingParams load_library_training_params(const TaskConfig& task) {
+  const JsonReader l = JsonReader(task.document, task.source_file).at("library");
+  LibraryTrainingParams p;
+  p.base_goals = static_cast<int>(l.at("base_goals").integer_in(0, 100000));
+  p.planner_goals = static_cast<int>(l.at("planner_goals").integer_in(0, 100000));
+  p.rounds = static_cast<int>(l.at("rounds").integer_in(0, 1000));
+  p.goals_per_round = static_cast<int>(l.at("goals_per_round").integer_in(1, 100000));
+  p.sequential_rounds = static_cast<int>(l.at("sequential_rounds").integer_in(0, 1000));
+  p.goals_per_sequence = static_cast<int>(l.at("goals_per_sequence").integer_in(1, 100000));
+  return p;
+}
+
+void CycleLibrary::add(CycleRecord r) {
+  put_on_grid(r.q);
+  put_on_grid(r.q_end);
+  put_on_grid(r.position);
+  put_on_grid(r.rotation);
+  put_on_grid(r.shift);
+  for (JointVector& pose : r.poses.pose) put_on_grid(pose);
+  rotations_.push_back(from_rotation_vector(r.rotation));
+  records_.push_back(std::move(r));
+}
+
+// The records' starts as points [q, position_weight x], searched in L2 by a k-d tree
+// (nanoflann). The library's distance ||dq|| + w ||dx|| is at least the points' L2 distance,
+// so the k nearest by L2 bound the k-th distance D, and a radius-D search holds every record
+// within D: ranking those by the library's distance gives exactly the brute-force result.
+struct CycleLibrary::Index {
+  static constexpr int kDim = kNumJoints + 3;
+  using Point = std::array<double, kDim>;
+  struct Points {
+    std::vector<Point> p;
+    size_t kdtree_get_point_count() const { return p.size(); }
+    double kdtree_get_pt(size_t i, size_t d) const { return p[i][d]; }
+    template <class Box>
+    bool kdtree_get_bbox(Box&) const {
+      return false;
+    }
+  };
+  using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Points>,
+                                                   Points, kDim, size_t>;
+
+  Index(const std::vector<CycleRecord>& records, double weight)
+      : position_weight(weight), tree(kDim, points, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {
+    points.p.reserve(records.size());
+    for (const CycleRecord& r : records) points.p.push_back(point(r.q, r.position, weight));
+    tree.buildIndex();
+  }
+  static Point point(const JointVector& q, const Eigen::Vector3d& x, double weight) {
+    Point p;
+    for (int j = 0; j < kNumJoints; ++j) p[j] = q[j];
+    for (int i = 0; i < 3; ++i) p[kNumJoints + i] = weight * x[i];
+    return p;
+  }
+  size_t size() const { return points.p.size(); }
+
+  double position_weight;
+  Points points;
+  Tree tree;
+};
+
+CycleLibrary::CycleLibrary(const CycleLibrary& other)
+    : params_(other.params_), records_(other.records_), rotations_(other.rotations_) {}
+
+CycleLibrary& CycleLibrary::operator=(const CycleLibrary& other) {
+  if (this == &other) return *this;
+  params_ = other.params_;
+  records_ = other.records_;
+  rotations_ = other.rotations_;
+  const std::lock_guard<std::mutex> lock(index_mutex_);
+  index_.reset();
+  return *this;
+}
+
+std::shared_ptr<const CycleLibrary::Index> CycleLibrary::index() const {
+  const std::lock_guard<std::mutex> lock(index_mutex_);
+  if (!index_ || index_->size() != records_.size() ||
+      index_->position_weight != params_.position_weight)
+    index_ = std::make_shared<const Index>(records_, params_.position_weight);
+  return index_;
+}
+
+std::vector<std::pair<double, size_t>> CycleLibrary::nearest(const JointVector& q,
+                                                             const Eigen::Vector3d& x) const {
+  const size_t k = std::min<size_t>(static_cast<size_t>(params_.k), records_.size());
+  const auto distance = [&](size_t i) {
+    const CycleRecord& r = records_[i];
+    return (r.q - q).norm() + params_.position_weight * (r.position - x).norm();
+  };
+  const std::shared_ptr<const Index> tree = index();
+  const Index::Point query = Index::point(q, x, params_.position_weight);
+  std::vector<size_t> first(k);
+  std::vector<double> first_l2(k);
+  tree->tree.knnSearch(query.data(), k, first.data(), first_l2.data());
+  double bound = 0;
+  for (size_t i : first) bound = std::max(bound, distance(i));
+  // A hair wider than D, for the rounding of the two distances.
+  const double radius = bound * (1 + 1e-9) + 1e-12;
+  std::vector<std::pair<size_t, double>> within;
+  tree->tree.radiusSearch(query.data(), radius * radius, within,
+                          nanoflann::SearchParams(32, 0, false));
+  std::vector<std::pair<double, size_t>> near;
+  near.reserve(within.size());
+  for (const auto& [i, l2] : within) near.emplace_back(distance(i), i);
+  const size_t keep = std::min(k, near.size());
+  std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(keep), near.end());
+  near.resize(keep);
+  return near;
+}
+
+std::vector<std::pair<double, size_t>> CycleLibrary::nearest_brute_force(
+    const JointVector& q, const Eigen::Vector3d& x) const {
+  std::vector<std::pair<double, size_t>> near(records_.size());
+  for (size_t i = 0; i < records_.size(); ++i) {
+    const CycleRecord& r = records_[i];
+    near[i] = {(r.q - q).norm() + params_.position_weight * (r.position - x).norm(), i};
+  }
+  const size_t k = std::min<size_t>(static_cast<size_t>(params_.k), near.size());
+  std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(k), near.end());
+  near.resize(k);
+  return near;
+}
+
+double CycleLibrary::outcome_cost(const Eigen::Quaterniond& o, const Eigen::Vector3d& x,
+                                  const Goal& goal) const {
+  const double position_error = (x - goal.offset).norm();
+  return rotation_angle_between(o, goal.rotation) +
+         params_.position_cost * std::max(0.0, position_error - params_.position_slack);
+}
+
+std::optional<size_t> CycleLibrary::choose(const JointVector& q, const ObjectState& s,
+                                           const Goal& goal) const {
+  if (records_.empty()) return std::nullopt;
+  const CycleLibraryParams& p = params_;
+  const auto risk = [&p](const CycleRecord& r, double distance) {
+    return (r.dropped ? p.drop_cost : 0.0) + p.distance_cost * distance;
+  };
+  struct Candidate {
+    size_t index;
+    double risk;
+    double cost;
+    Eigen::Quaterniond orientation;
+    Eigen::Vector3d position;
+  };
+  std::vector<Candidate> candidates;
+  for (const auto& [distance, i] : nearest(q, s.position)) {
+    const CycleRecord& r = records_[i];
+    Candidate c{i, risk(r, distance), 0, (rotations_[i] * s.orientation).normalized(),
+                s.position + r.shift};
+    c.cost = c.risk + outcome_cost(c.orientation, c.position, goal);
+    candidates.push_back(c);
+  }
+  // The best few also count what the best recorded cycle after them reaches: turning the ball
+  // away from its goal may be the way to a grasp that turns it the right way.
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.cost < b.cost; });
+  const size_t expand = std::min<size_t>(static_cast<size_t>(p.lookahead), candidates.size());
+  for (size_t n = 0; n < expand; ++n) {
+    Candidate& c = candidates[n];
+    for (const auto& [distance, i] : nearest(records_[c.index].q_end, c.position)) {
+      const CycleRecord& r = records_[i];
+      const double cost =
+          c.risk + risk(r, distance) +
+          outcome_cost((rotations_[i] * c.orientation).normalized(), c.position + r.shift, goal);
+      c.cost = std::min(c.cost, cost);
+    }
+  }
+  const auto best =
+      std::min_element(candidates.begin(), candidates.end(),
+                       [](const Candidate& a, const Candidate& b) { return a.cost < b.cost; });
+  return best->index;
+}
+
+std::optional<size_t> CycleLibrary::choose(const Simulation& sim, const Goal& goal) const {
+  return choose(sim.joint_angles(), sim.object_state(), goal);
+}
+
+void CycleRecorder::begin(const Simulation& sim, const GaitPoses& poses) {
+  const ObjectState s = sim.object_state();
+  pending_ = CycleRecord{};
+  pending_.q = sim.joint_angles();
+  pending_.position = s.position;
+  pending_.poses = poses;
+  start_orientation_ = s.orientation;
+  active_ = true;
+}
+
+void CycleRecorder::end(const Simulation& sim, bool dropped) {
+  if (!active_) return;
+  const ObjectState s = sim.object_state();
+  pending_.q_end = sim.joint_angles();
+  pending_.rotation =
+      rotation_vector((s.orientation * start_orientation_.conjugate()).normalized());
+  pending_.shift = s.position - pending_.position;
+  pending_.dropped = dropped;
+  records_.push_back(pending_);
+  active_ = false;
+}
+
+ActionSource CycleRecorder::tap(ActionSource inner) {
+  return [this, inner = std::move(inner)](const Simulation& sim, const Goal& goal) {
+    end(sim, false);
+    const GaitPoses poses = inner(sim, goal);
+    begin(sim, poses);
+    return poses;
+  };
+}
+
+void CycleRecorder::after_step(const Episode& episode) {
+  const bool holding = episode.controller().holding;
+  if (holding && !was_holding_) end(episode.sim(), false);
+  was_holding_ = holding;
+}
+
+void CycleRecorder::finish(const Episode& episode) {
+  if (episode.stats().dropped)
+    end(episode.sim(), true);
+  else
+    abandon();
+  was_holding_ = false;
+}
+
+nlohmann::json cycle_library_json(const CycleLibrary& library) {
+  nlohmann::json poses = nlohmann::json::array();
+  nlohmann::json records = nlohmann::json::array();
+  // Libraries grown from their own episodes run the same poses many times: store each once.
+  std::map<std::string, size_t> pose_index;
+  for (const CycleRecord& r : library.records()) {
+    std::string key(sizeof(double) * kPoseNumbers, '\0');
+    for (int p = 0; p < 3; ++p)
+      std::memcpy(key.data() + p * kNumJoints * sizeof(double), r.poses.pose[p].data(),
+                  kNumJoints * sizeof(double));
+    auto [it, added] = pose_index.emplace(key, poses.size());
+    if (added) {
+      nlohmann::json numbers = nlohmann::json::array();
+      for (const JointVector& pose : r.poses.pose)
+        for (int j = 0; j < kNumJoints; ++j) numbers.push_back(pose[j]);
+      poses.push_back(std::move(numbers));
+    }
+    nlohmann::json row = nlohmann::json::array();
+    for (int j = 0; j < kNumJoints; ++j) row.push_back(r.q[j]);
+    for (int j = 0; j < kNumJoints; ++j) row.push_back(r.q_end[j]);
+    for (const Eigen::Vector3d* v : {&r.position, &r.rotation, &r.shift})
+      for (int i = 0; i < 3; ++i) row.push_back((*v)[i]);
+    row.push_back(r.dropped ? 1 : 0);
+    row.push_back(it->second);
+    records.push_back(std::move(row));
+  }
+  return {{"poses", poses}, {"records", records}};
+}
+
+void add_cycle_library_json(const JsonReader& r, CycleLibrary& library) {
+  const JsonReader poses = r.at("poses");
+  std::vector<GaitPoses> table(poses.array_size());
+  for (size_t i = 0; i < table.size(); ++i) {
+    const auto a = poses.at(i).numbers<kPoseNumbers>();
+    for (int p = 0; p < 3; ++p)
+      for (int j = 0; j < kNumJoints; ++j) table[i].pose[p][j] = a[p * kNumJoints + j];
+  }
+  const JsonReader records = r.at("records");
+  for (size_t n = 0; n < records.array_size(); ++n) {
+    const JsonReader row = records.at(n);
+    const auto a = row.numbers<kRecordNumbers>();
+    CycleRecord c;
+    for (int j = 0; j < kNumJoints; ++j) c.q[j] = a[j];
+    for (int j = 0; j < kNumJoints; ++j) c.q_end[j] = a[kNumJoints + j];
+    const int v = 2 * kNumJoints;
+    c.position = Eigen::Vector3d(a[v], a[v + 1], a[v + 2]);
+    c.rotation = Eigen::Vector3d(a[v + 3], a[v + 4], a[v + 5]);
+    c.shift = Eigen::Vector3d(a[v + 6], a[v + 7], a[v + 8]);
+    if (c.rotation.norm() > M_PI + 1e-5)
+      row.at(v + 3).fail("expected a rotation vector no longer than pi");
+    const long dropped = row.at(v + 9).integer_in(0, 1);
+    c.dropped = dropped == 1;
+    const long pose = row.at(v + 10).integer_in(0, static_cast<long>(table.size()) - 1);
+    c.poses = table[static_cast<size_t>(pose)];
+    library.add(std::move(c));
+  }
+}
+
+}  // namespace fg

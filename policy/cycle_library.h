@@ -1,0 +1,168 @@
+#pragma once
+// A library of executed gait cycles and what each did to the object (beyond the paper). A
+// sphere rolls the same whatever its orientation, so what a cycle does depends on the hand and
+// on where the ball sits in it, not on the goal: a cycle recorded in one episode predicts its
+// rotation from any state with a similar grasp. The policy picks, among the recorded cycles
+// whose start is nearest the current hand state, the one whose recorded rotation and shift
+// (followed by the best recorded cycle from where it ends) land the object nearest its goal:
+// a choice among real outcomes rather than an average of actions from different grasps, and
+// no simulation at query time. Every cycle any episode runs is a valid record, so the library
+// grows from the policy's own episodes (policy/library_training.h).
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
+
+#include "engine/episode.h"
+#include "engine/gait_controller.h"
+#include "engine/json_reader.h"
+#include "engine/simulation.h"
+#include "engine/task_config.h"
+
+namespace fg {
+
+/// One executed cycle: where it started and ended, what it did, the poses it ran. Numbers are
+/// kept on a 1e-6 grid (rad, m) so that a saved library reads back exactly.
+struct CycleRecord {
+  /// Joint angles and object position (hand frame, from the start) when the cycle began.
+  JointVector q = JointVector::Zero();
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  /// Joint angles when the cycle ended (where the next cycle starts).
+  JointVector q_end = JointVector::Zero();
+  /// Object rotation over the cycle as a rotation vector, hand frame: log(theta_end
+  /// theta_start^-1).
+  Eigen::Vector3d rotation = Eigen::Vector3d::Zero();
+  /// Object displacement over the cycle (hand frame, m).
+  Eigen::Vector3d shift = Eigen::Vector3d::Zero();
+  /// The object left the hand during the cycle.
+  bool dropped = false;
+  GaitPoses poses;
+};
+
+/// How the library scores recorded cycles for the current state ("library" section of a task
+/// file; read at query time, not hashed with the policy).
+struct CycleLibraryParams {
+  /// Recorded cycles (nearest by start state) considered as the next cycle, and as the one
+  /// after it.
+  int k = 32;
+  /// Start-state distance: ||dq|| (rad) + position_weight ||dx|| (m).
+  double position_weight = 100;
+  /// Cost per unit of start-state distance: a record predicts less well the farther its start
+  /// (measured: the rotation of the same poses differs by about 0.2 rad per unit).
+  double distance_cost = 0.3;
+  /// Cost of a cycle that dropped the object.
+  double drop_cost = 10;
+  /// Position error allowed before it costs, and its cost per metre beyond.
+  double position_slack = 0.007;
+  double position_cost = 100;
+  /// The best first cycles whose follow-ups are looked at (0: one cycle ahead only).
+  int lookahead = 8;
+};
+
+/// How `train --library` grows a library ("library" section).
+struct LibraryTrainingParams {
+  /// Goals run with the base policy's stored actions, then with the pipelined planner.
+  int base_goals = 300;
+  int planner_goals = 200;
+  /// Rounds of goals run with the library itself, each adding its cycles.
+  int rounds = 6;
+  int goals_per_round = 300;
+  /// Then rounds whose goals run in sequences of goals_per_sequence, each goal from where the
+  /// last one ended (as `eval --sequential`, going on after a miss), so the library also
+  /// learns to start from a hand holding the ball at an earlier goal.
+  int sequential_rounds = 0;
+  int goals_per_sequence = 10;
+};
+
+/// Reads the "library" section's scoring numbers; throws AssetError naming the field.
+CycleLibraryParams load_cycle_library_params(const TaskConfig& task);
+/// Reads the "library" section's training numbers; throws AssetError naming the field.
+LibraryTrainingParams load_library_training_params(const TaskConfig& task);
+
+/// Recorded cycles and the choice among them.
+class CycleLibrary {
+ public:
+  CycleLibrary() = default;
+  explicit CycleLibrary(CycleLibraryParams params) : params_(params) {}
+  CycleLibrary(const CycleLibrary& other);
+  CycleLibrary& operator=(const CycleLibrary& other);
+  /// Adds one record.
+  void add(CycleRecord r);
+  /// The record whose predicted outcome is best from joint angles `q` and object state `s`
+  /// for `goal`, or none when the library is empty.
+  std::optional<size_t> choose(const JointVector& q, const ObjectState& s, const Goal& goal) const;
+  /// choose() from the simulation's current state.
+  std::optional<size_t> choose(const Simulation& sim, const Goal& goal) const;
+  bool empty() const { return records_.empty(); }
+  size_t size() const { return records_.size(); }
+  const CycleRecord& record(size_t i) const { return records_[i]; }
+  const std::vector<CycleRecord>& records() const { return records_; }
+  const CycleLibraryParams& params() const { return params_; }
+  void set_params(const CycleLibraryParams& p) { params_ = p; }
+  /// The k records nearest (by start state) to joints q and object position x, nearest first
+  /// (ties: the earlier record), with their distances; found with a k-d tree.
+  std::vector<std::pair<double, size_t>> nearest(const JointVector& q,
+                                                 const Eigen::Vector3d& x) const;
+  /// nearest() by a scan of every record: the same list (for tests and benchmarks).
+  std::vector<std::pair<double, size_t>> nearest_brute_force(const JointVector& q,
+                                                             const Eigen::Vector3d& x) const;
+
+ private:
+  struct Index;
+  /// The k-d tree over the records' starts, built on first use after records were added.
+  std::shared_ptr<const Index> index() const;
+  /// Predicted cost of ending at orientation `o` and position `x`: the task error and the
+  /// position beyond its slack.
+  double outcome_cost(const Eigen::Quaterniond& o, const Eigen::Vector3d& x,
+                      const Goal& goal) const;
+
+  CycleLibraryParams params_;
+  std::vector<CycleRecord> records_;
+  /// Each record's rotation as a quaternion (derived from CycleRecord::rotation).
+  std::vector<Eigen::Quaterniond> rotations_;
+  mutable std::mutex index_mutex_;
+  mutable std::shared_ptr<const Index> index_;
+};
+
+/// Builds records from an episode: begin() when a cycle starts, end() when it ends; or tap()
+/// the episode's action source and call after_step() and finish().
+class CycleRecorder {
+ public:
+  /// `inner` wrapped so that each cycle it starts begins a record (and ends the one before).
+  /// The recorder must outlive the returned source.
+  ActionSource tap(ActionSource inner);
+  /// After each step of the episode whose source is tapped: a hold at the goal ends the cycle.
+  void after_step(const Episode& episode);
+  /// The episode ended (or is about to be reset): a drop ends the cycle as dropped, otherwise
+  /// the unfinished cycle is forgotten.
+  void finish(const Episode& episode);
+  /// A cycle with `poses` starts from the simulation's current state.
+  void begin(const Simulation& sim, const GaitPoses& poses);
+  /// The cycle in progress (if any) ends here; `dropped` marks a lost object.
+  void end(const Simulation& sim, bool dropped);
+  /// Forgets the cycle in progress (an episode cut short mid-cycle).
+  void abandon() { active_ = false; }
+  /// The finished records, in the order their cycles ran.
+  std::vector<CycleRecord>& records() { return records_; }
+
+ private:
+  bool active_ = false;
+  bool was_holding_ = false;
+  CycleRecord pending_;
+  Eigen::Quaterniond start_orientation_ = Eigen::Quaterniond::Identity();
+  std::vector<CycleRecord> records_;
+};
+
+/// The library's records as {"poses": [[60 numbers]...], "records": [[51 numbers]...]}: each
+/// distinct set of poses once; a record is q, q_end, position, rotation, shift, dropped (0/1)
+/// and the index of its poses.
+nlohmann::json cycle_library_json(const CycleLibrary& library);
+/// Adds the records of cycle_library_json's output to `library`; throws AssetError naming the
+/// field.
+void add_cycle_library_json(const JsonReader& r, CycleLibrary& library);
+
+}  // namespace fg

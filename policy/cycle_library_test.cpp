@@ -1,0 +1,205 @@
+// The cycle library (policy/cycle_library.cpp): the record codec round-trips exactly, the
+// choice is the recorded outcome nearest the goal (looking one cycle further when asked), a
+// drop costs, and an episode's records chain end to start.
+#include "policy/cycle_library.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "engine/asset_error.h"
+#include "engine/task.h"
+
+namespace fg {
+namespace {
+
+Eigen::Vector3d about_z(double angle) { return Eigen::Vector3d(0, 0, angle); }
+
+Goal rotation_goal(double angle) {
+  Goal g;
+  g.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()));
+  return g;
+}
+
+CycleRecord record_at(const JointVector& q, const Eigen::Vector3d& rotation, double pose) {
+  CycleRecord r;
+  r.q = q;
+  r.q_end = q;
+  r.rotation = rotation;
+  for (JointVector& p : r.poses.pose) p.setConstant(pose);
+  return r;
+}
+
+CycleLibraryParams one_step(int k) {
+  CycleLibraryParams p;
+  p.k = k;
+  p.lookahead = 0;
+  return p;
+}
+
+TEST(CycleLibrary, EmptyLibraryChoosesNothing) {
+  const CycleLibrary library;
+  EXPECT_FALSE(library.choose(JointVector::Zero(), ObjectState{}, rotation_goal(0.5)));
+}
+
+TEST(CycleLibrary, ChoosesTheRecordedRotationThatReachesTheGoal) {
+  CycleLibrary library(one_step(8));
+  library.add(record_at(JointVector::Zero(), about_z(0.3), 1));
+  library.add(record_at(JointVector::Zero(), Eigen::Vector3d(0.6, 0, 0), 2));
+  library.add(record_at(JointVector::Zero(), about_z(0.6), 3));
+  library.add(record_at(JointVector::Zero(), about_z(-0.6), 4));
+  EXPECT_EQ(library.choose(JointVector::Zero(), ObjectState{}, rotation_goal(0.6)), 2u);
+  EXPECT_EQ(library.choose(JointVector::Zero(), ObjectState{}, rotation_goal(-0.5)), 3u);
+  // From a ball already turned by 0.3, the 0.3 turn finishes the job.
+  ObjectState turned;
+  turned.orientation = rotation_goal(0.3).rotation;
+  EXPECT_EQ(library.choose(JointVector::Zero(), turned, rotation_goal(0.6)), 0u);
+}
+
+TEST(CycleLibrary, ACycleThatDroppedTheBallCostsItsDropCost) {
+  CycleLibrary library(one_step(8));
+  CycleRecord exact = record_at(JointVector::Zero(), about_z(0.6), 1);
+  exact.dropped = true;
+  library.add(exact);
+  library.add(record_at(JointVector::Zero(), about_z(0.4), 2));
+  EXPECT_EQ(library.choose(JointVector::Zero(), ObjectState{}, rotation_goal(0.6)), 1u);
+}
+
+TEST(CycleLibrary, AFarStartCostsDistance) {
+  CycleLibraryParams p = one_step(8);
+  p.distance_cost = 0.3;
+  CycleLibrary library(p);
+  JointVector far = JointVector::Zero();
+  far[3] = 1.0;  // 0.3 of cost, more than the 0.1 of error the near record leaves
+  library.add(record_at(far, about_z(0.6), 1));
+  library.add(record_at(JointVector::Zero(), about_z(0.5), 2));
+  EXPECT_EQ(library.choose(JointVector::Zero(), ObjectState{}, rotation_goal(0.6)), 1u);
+}
+
+// A turn away from the goal that ends in a grasp whose recorded cycle turns the ball all the
+// way beats the best single turn, but only when the library looks one cycle further.
+TEST(CycleLibrary, LookaheadFindsTheTwoCyclePath) {
+  JointVector other = JointVector::Zero();
+  other[5] = 1.0;
+  CycleRecord away = record_at(JointVector::Zero(), about_z(-0.1), 1);
+  away.q_end = other;
+  const CycleRecord partial = record_at(JointVector::Zero(), about_z(0.2), 2);
+  const CycleRecord big = record_at(other, about_z(0.6), 3);
+  for (int lookahead : {0, 2}) {
+    CycleLibraryParams p = one_step(2);
+    p.lookahead = lookahead;
+    CycleLibrary library(p);
+    library.add(away);
+    library.add(partial);
+    library.add(big);
+    EXPECT_EQ(library.choose(JointVector::Zero(), ObjectState{}, rotation_goal(0.5)),
+              lookahead == 0 ? 1u : 0u)
+        << "lookahead " << lookahead;
+  }
+}
+
+TEST(CycleLibrary, PositionBeyondTheSlackCosts) {
+  CycleLibraryParams p = one_step(8);
+  p.position_slack = 0.005;
+  p.position_cost = 100;
+  CycleLibrary library(p);
+  CycleRecord exact = record_at(JointVector::Zero(), about_z(0.6), 1);
+  exact.shift = Eigen::Vector3d(0.01, 0, 0);  // 0.5 of cost beyond the slack
+  library.add(exact);
+  CycleRecord short_turn = record_at(JointVector::Zero(), about_z(0.4), 2);
+  short_turn.shift = Eigen::Vector3d(0.004, 0, 0);
+  library.add(short_turn);
+  EXPECT_EQ(library.choose(JointVector::Zero(), ObjectState{}, rotation_goal(0.6)), 1u);
+}
+
+TEST(CycleLibrary, RecordsRoundTripExactlyAndPosesAreStoredOnce) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  CycleLibrary library(one_step(4));
+  GaitPoses shared;
+  for (JointVector& p : shared.pose)
+    for (int j = 0; j < kNumJoints; ++j) p[j] = u(rng);
+  for (int n = 0; n < 5; ++n) {
+    CycleRecord r;
+    for (int j = 0; j < kNumJoints; ++j) r.q[j] = u(rng), r.q_end[j] = u(rng);
+    r.position = Eigen::Vector3d(u(rng), u(rng), u(rng)) * 0.01;
+    r.rotation = Eigen::Vector3d(u(rng), u(rng), u(rng));
+    r.shift = Eigen::Vector3d(u(rng), u(rng), u(rng)) * 0.01;
+    r.dropped = n == 3;
+    r.poses = shared;
+    if (n == 4) r.poses.pose[1][7] += 0.5;
+    library.add(r);
+  }
+  const nlohmann::json j = nlohmann::json::parse(cycle_library_json(library).dump());
+  EXPECT_EQ(j["poses"].size(), 2u);
+  CycleLibrary back(one_step(4));
+  add_cycle_library_json(JsonReader(j, "lib.json", "cycles"), back);
+  ASSERT_EQ(back.size(), library.size());
+  for (size_t i = 0; i < library.size(); ++i) {
+    const CycleRecord& a = library.record(i);
+    const CycleRecord& b = back.record(i);
+    EXPECT_EQ(a.q, b.q);
+    EXPECT_EQ(a.q_end, b.q_end);
+    EXPECT_EQ(a.position, b.position);
+    EXPECT_EQ(a.rotation, b.rotation);
+    EXPECT_EQ(a.shift, b.shift);
+    EXPECT_EQ(a.dropped, b.dropped);
+    for (int p = 0; p < 3; ++p) EXPECT_EQ(a.poses.pose[p], b.poses.pose[p]);
+  }
+  // A number is kept on the micro grid.
+  EXPECT_EQ(library.record(0).q[0], std::round(library.record(0).q[0] * 1e6) / 1e6);
+}
+
+// The k-d tree's neighbours are the scan's, in the same order, with duplicated starts (ties)
+// and starts that differ only in the ball's position.
+TEST(CycleLibrary, TreeNeighboursAreExactlyTheScans) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  CycleLibraryParams p = one_step(16);
+  CycleLibrary library(p);
+  for (int n = 0; n < 600; ++n) {
+    CycleRecord r;
+    for (int j = 0; j < kNumJoints; ++j) r.q[j] = n % 7 == 0 ? 0.5 : u(rng);
+    r.position = Eigen::Vector3d(u(rng), u(rng), u(rng)) * 0.01;
+    library.add(r);
+  }
+  for (int n = 0; n < 50; ++n) {
+    JointVector q;
+    for (int j = 0; j < kNumJoints; ++j) q[j] = n % 5 == 0 ? 0.5 : u(rng);
+    const Eigen::Vector3d x = Eigen::Vector3d(u(rng), u(rng), u(rng)) * 0.01;
+    EXPECT_EQ(library.nearest(q, x), library.nearest_brute_force(q, x)) << n;
+  }
+  // Records added after a query are found by the next one.
+  CycleRecord late;
+  late.q.setConstant(0.123);
+  library.add(late);
+  EXPECT_EQ(library.nearest(late.q, late.position).front().second, library.size() - 1);
+}
+
+TEST(CycleLibrary, BadRecordsAreNamed) {
+  CycleLibrary library;
+  library.add(record_at(JointVector::Zero(), about_z(0.3), 1));
+  nlohmann::json j = cycle_library_json(library);
+  const auto error = [](const nlohmann::json& doc) {
+    CycleLibrary l;
+    try {
+      add_cycle_library_json(JsonReader(doc, "p.json", "cycles"), l);
+    } catch (const AssetError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  nlohmann::json bad_pose = j;
+  bad_pose["records"][0][2 * kNumJoints + 10] = 5;
+  EXPECT_NE(error(bad_pose).find("cycles.records[0][50]"), std::string::npos) << error(bad_pose);
+  nlohmann::json long_rotation = j;
+  long_rotation["records"][0][2 * kNumJoints + 3] = 4.0;
+  EXPECT_NE(error(long_rotation).find("no longer than pi"), std::string::npos);
+  nlohmann::json short_row = j;
+  short_row["records"][0].erase(0);
+  EXPECT_NE(error(short_row).find("cycles.records[0]"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace fg

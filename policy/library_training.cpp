@@ -1,0 +1,106 @@
+#include "policy/library_training.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <random>
+#include <sstream>
+#include <thread>
+
+namespace fg {
+
+LibraryTrainer::LibraryTrainer(const Assets& assets, const PolicyFile& base,
+                               LibraryTrainingParams params, RefineParams refine, int threads,
+                               uint64_t seed)
+    : assets_(assets),
+      base_(base),
+      params_(params),
+      refine_(refine),
+      threads_(threads),
+      seed_(seed) {}
+
+std::string LibraryTrainer::stage_name(int stage) const {
+  if (stage == 0) return "base";
+  if (stage == 1) return "planner";
+  if (stage < 2 + params_.rounds) return "round " + std::to_string(stage - 1);
+  return "sequential round " + std::to_string(stage - 1 - params_.rounds);
+}
+
+PolicyFile LibraryTrainer::start(const CycleLibraryParams& library) const {
+  PolicyFile p = base_;
+  p.library = CycleLibrary(library);
+  return p;
+}
+
+LibraryStage LibraryTrainer::run_stage(int stage, PolicyFile& policy) const {
+  const auto started = std::chrono::steady_clock::now();
+  const int goal_count = stage == 0   ? params_.base_goals
+                         : stage == 1 ? params_.planner_goals
+                                      : params_.goals_per_round;
+  // Each stage has its own goals, from (seed, stage) alone.
+  std::mt19937_64 rng(seed_ * 1000003ull + static_cast<uint64_t>(stage));
+  std::vector<Goal> goals;
+  for (int i = 0; i < goal_count; ++i) goals.push_back(assets_.task->sample_goal(rng));
+  EvalParams eval = load_eval_params(assets_.task->config());
+  eval.record_cycles = true;
+  // The base and planner stages run the base policy's k-NN actions (the planner refines them);
+  // the rounds run the library grown so far.
+  const PolicyFile& runner = stage <= 1 ? base_ : policy;
+  const RefineParams refine = stage == 1 ? refine_ : RefineParams{};
+  const bool sequential = stage >= 2 + params_.rounds;
+  const std::vector<GoalResult> results =
+      sequential ? run_sequences(goals, runner, eval)
+                 : evaluate_goals(assets_, runner, goals, eval, threads_, refine);
+  LibraryStage s;
+  s.name = stage_name(stage);
+  s.goals = goal_count;
+  const EvalSummary summary = summarize(results);
+  s.success_rate_nontrivial = summary.success_rate_nontrivial;
+  s.drops = summary.drops;
+  for (const GoalResult& r : results) {
+    for (const CycleRecord& c : r.recorded) policy.library.add(c);
+    s.records += static_cast<int>(r.recorded.size());
+  }
+  s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return s;
+}
+
+std::vector<GoalResult> LibraryTrainer::run_sequences(const std::vector<Goal>& goals,
+                                                      const PolicyFile& policy,
+                                                      const EvalParams& eval) const {
+  EvalParams p = eval;
+  p.continue_after_failure = true;
+  const size_t per = static_cast<size_t>(params_.goals_per_sequence);
+  const size_t count = (goals.size() + per - 1) / per;
+  std::vector<std::vector<GoalResult>> done(count);
+  // Each sequence is one episode of its own: the results, in goal order, do not depend on
+  // which thread ran which.
+  std::atomic<size_t> next{0};
+  const auto work = [&] {
+    for (size_t i; (i = next++) < count;) {
+      const auto first = goals.begin() + static_cast<std::ptrdiff_t>(i * per);
+      const auto last =
+          goals.begin() + static_cast<std::ptrdiff_t>(std::min(goals.size(), (i + 1) * per));
+      done[i] = evaluate_sequential(assets_, policy, std::vector<Goal>(first, last), p);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads_; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  std::vector<GoalResult> results;
+  for (std::vector<GoalResult>& d : done)
+    for (GoalResult& r : d) results.push_back(std::move(r));
+  return results;
+}
+
+std::string library_stages_csv(const std::vector<LibraryStage>& stages) {
+  std::ostringstream os;
+  os << "stage,goals,success_rate_nontrivial,drops,records,seconds\n";
+  for (const LibraryStage& s : stages)
+    os << s.name << "," << s.goals << "," << s.success_rate_nontrivial << "," << s.drops << ","
+       << s.records << "," << s.seconds << "\n";
+  return os.str();
+}
+
+}  // namespace fg

@@ -1,0 +1,67 @@
+#pragma once
+// Growing a cycle library (policy/cycle_library.h; `train --library BASE`, beyond the paper).
+// Every cycle an episode runs is a true record of what those poses do from that state, so the
+// library needs no teacher to label it: it starts from the cycles of the base policy's stored
+// actions and of the pipelined planner, then runs rounds of episodes with the library itself,
+// each adding its cycles where the library's own choices lead (as dataset aggregation does,
+// Ross et al. 2011, but with the outcomes the episodes measured instead of searched labels).
+//
+// A run is a list of stages (base, planner, round 1 … round N); each stage's goals depend only
+// on (seed, stage), and its records are in goal order whatever the thread count, so a run is
+// deterministic and resumes after its last finished stage.
+
+#include <cstdint>
+#include <string>
+
+#include "engine/assets.h"
+#include "policy/cycle_library.h"
+#include "policy/evaluation.h"
+#include "policy/policy_file.h"
+
+namespace fg {
+
+/// The outcome of one stage, for the log.
+struct LibraryStage {
+  std::string name;
+  int goals = 0;
+  /// Success over the goals not met at the start, and drops.
+  double success_rate_nontrivial = -1;
+  int drops = 0;
+  /// Records the stage added, and wall seconds.
+  int records = 0;
+  double seconds = 0;
+};
+
+/// Runs the stages of growing a library on top of `base`'s k-NN stored actions (`base` must
+/// have no library of its own).
+class LibraryTrainer {
+ public:
+  /// `assets`, `base` must outlive the trainer; `refine` is the planner stage's search.
+  LibraryTrainer(const Assets& assets, const PolicyFile& base, LibraryTrainingParams params,
+                 RefineParams refine, int threads, uint64_t seed);
+  /// Number of stages: base, planner, the rounds, then the sequential rounds.
+  int stages() const { return 2 + params_.rounds + params_.sequential_rounds; }
+  /// "base", "planner", "round N", "sequential round N".
+  std::string stage_name(int stage) const;
+  /// The policy a run starts from: the base with an empty library scored by `library`.
+  PolicyFile start(const CycleLibraryParams& library) const;
+  /// Runs stage `stage` and adds its records to `policy`'s library.
+  LibraryStage run_stage(int stage, PolicyFile& policy) const;
+
+ private:
+  /// The stage's goals in sequences of goals_per_sequence, the sequences in parallel.
+  std::vector<GoalResult> run_sequences(const std::vector<Goal>& goals, const PolicyFile& policy,
+                                        const EvalParams& eval) const;
+
+  const Assets& assets_;
+  const PolicyFile& base_;
+  LibraryTrainingParams params_;
+  RefineParams refine_;
+  int threads_;
+  uint64_t seed_;
+};
+
+/// One CSV row per stage: stage,goals,success_rate_nontrivial,drops,records,seconds.
+std::string library_stages_csv(const std::vector<LibraryStage>& stages);
+
+}  // namespace fg

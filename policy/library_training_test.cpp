@@ -1,0 +1,101 @@
+// Growing a cycle library (policy/library_training.cpp): every stage adds the cycles its
+// episodes ran, the rounds run the library's own recorded poses, the records chain end to
+// start within an episode, and the result is the same for any thread count.
+#include "policy/library_training.h"
+
+#include <gtest/gtest.h>
+
+#include "policy/policy_controller.h"
+
+namespace fg {
+namespace {
+
+LibraryTrainingParams tiny_run() {
+  LibraryTrainingParams p;
+  p.base_goals = 2;
+  p.planner_goals = 1;
+  p.rounds = 1;
+  p.goals_per_round = 2;
+  p.sequential_rounds = 1;
+  p.goals_per_sequence = 2;
+  return p;
+}
+
+RefineParams tiny_planner() {
+  RefineParams r;
+  r.generations = 1;
+  r.lambda = 4;
+  r.neighbours = 2;
+  r.rollouts_per_second = 20;
+  return r;
+}
+
+// The shipped ball policy without its library: the k-NN a library is grown on.
+PolicyFile base_policy(const Assets& assets) {
+  PolicyFile p = load_policy_file(shipped_policy_path(assets), assets);
+  p.library = CycleLibrary();
+  return p;
+}
+
+bool same_poses(const GaitPoses& a, const GaitPoses& b) {
+  for (int i = 0; i < 3; ++i)
+    if (a.pose[i] != b.pose[i]) return false;
+  return true;
+}
+
+TEST(LibraryTraining, StagesAddTheirCyclesTheSameForAnyThreadCount) {
+  const Assets assets = load_assets(FG_ASSETS_DIR, "ball");
+  const PolicyFile base = base_policy(assets);
+  std::vector<CycleRecord> records[2];
+  for (int threads : {1, 2}) {
+    const LibraryTrainer trainer(assets, base, tiny_run(), tiny_planner(), threads, 3);
+    ASSERT_EQ(trainer.stages(), 4);
+    EXPECT_EQ(trainer.stage_name(2), "round 1");
+    EXPECT_EQ(trainer.stage_name(3), "sequential round 1");
+    PolicyFile policy = trainer.start(CycleLibraryParams{});
+    size_t before_round = 0;
+    for (int stage = 0; stage < trainer.stages(); ++stage) {
+      if (stage == 2) before_round = policy.library.size();
+      const LibraryStage s = trainer.run_stage(stage, policy);
+      EXPECT_GT(s.records, 0) << s.name;
+      EXPECT_EQ(s.goals, stage == 1 ? 1 : 2);
+      EXPECT_EQ(s.name, trainer.stage_name(stage));
+    }
+    // The rounds ran the library: each of their cycles replays poses recorded before them.
+    ASSERT_GT(before_round, 0u);
+    for (size_t i = before_round; i < policy.library.size(); ++i) {
+      bool found = false;
+      for (size_t j = 0; j < before_round && !found; ++j)
+        found = same_poses(policy.library.record(i).poses, policy.library.record(j).poses);
+      EXPECT_TRUE(found) << "record " << i;
+    }
+    records[threads - 1] = policy.library.records();
+  }
+  ASSERT_EQ(records[0].size(), records[1].size());
+  for (size_t i = 0; i < records[0].size(); ++i) {
+    EXPECT_EQ(records[0][i].q, records[1][i].q);
+    EXPECT_EQ(records[0][i].rotation, records[1][i].rotation);
+  }
+}
+
+// Within one episode (here without a hold at the goal), a cycle starts where the one before it
+// ended.
+TEST(LibraryTraining, AnEpisodesRecordsChainEndToStart) {
+  const Assets assets = load_assets(FG_ASSETS_DIR, "ball");
+  const PolicyFile base = base_policy(assets);
+  EvalParams eval = load_eval_params(assets.task->config());
+  eval.record_cycles = true;
+  eval.seconds = 2;
+  Goal far;
+  far.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(1.3, Eigen::Vector3d(1, 1, 0).normalized()));
+  const std::vector<GoalResult> r = evaluate_goals(assets, base, {far}, eval, 1);
+  ASSERT_EQ(r.size(), 1u);
+  const std::vector<CycleRecord>& cycles = r[0].recorded;
+  ASSERT_GE(cycles.size(), 2u);
+  EXPECT_LE(static_cast<int>(cycles.size()), r[0].cycles + 1);
+  for (size_t i = 1; i < cycles.size(); ++i)
+    EXPECT_LT((cycles[i].q - cycles[i - 1].q_end).cwiseAbs().maxCoeff(), 1e-12) << i;
+}
+
+}  // namespace
+}  // namespace fg
