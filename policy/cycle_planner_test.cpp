@@ -75,8 +75,7 @@ TEST(CyclePlanner, LatePlanFallsBackToTheStoredActionAndIsCounted) {
   episode.set_action_source(planner.source());
   for (int i = 0; i < 400 && episode.controller().cycles < 1; ++i) episode.step();
   ASSERT_EQ(episode.controller().cycles, 1);
-  const GaitPoses stored = decode_action(
-      f.policy.basis, f.assets.hand, f.policy.policy.action(policy_state(episode.sim(), f.goal)));
+  const GaitPoses stored = stored_poses(f.policy, f.assets.hand, episode.sim(), f.goal);
   EXPECT_EQ(max_difference(episode.current_poses(), stored), 0.0);
   EXPECT_EQ(planner.stats().fell_back, 2);
   EXPECT_EQ(planner.stats().planned, 0);

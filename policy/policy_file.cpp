@@ -65,6 +65,9 @@ uint64_t asset_hash(const Assets& assets) {
   // The task file as canonical JSON without the usage-only sections.
   nlohmann::json task = assets.task->config().document;
   for (const char* section : kUnhashedTaskSections) task.erase(section);
+  // When a hold at the goal ends is not part of training either: a rollout ends as soon as a
+  // hold begins (policy/rollout.cpp).
+  if (task.contains("controller")) task["controller"].erase("resume_ratio");
   hash_bytes(h, task.dump());
   return h;
 }
