@@ -21,8 +21,10 @@ class JarBody : public HingedCylinderBody {
         axis_(c.hand_to_world.linear() * task.config().hinge_axis) {
     carrier_ = dJointGetBody(hinge(), 1);
     const JarThread& t = task.thread();
-    // From the lid's far face (away from the palm along -axis) down, a hair apart.
-    const double gap = 0.001;
+    // The jar's top is where the thread brings the lid's far face (away from the palm along
+    // -axis) at the seat, so the lid sits on the jar there and stays above it at every angle
+    // it can turn to (jar.h).
+    const double gap = -task.travel(t.seat_angle);
     const Eigen::Vector3d centre =
         start_ - axis_ * (task.config().object_height / 2 + gap + t.jar_height / 2);
     jar_ = dCreateCylinder(c.space, t.jar_radius, t.jar_height);

@@ -67,12 +67,33 @@ TEST(JarTask, TheJarIsSceneryUnderTheLid) {
   const Eigen::Isometry3d lid = episode.sim().object_pose();
   EXPECT_GT(std::abs(jars[0].pose.linear().col(2).dot(lid.linear().col(2))), 1 - 1e-12);
   const Eigen::Vector3d axis = episode.sim().hand_to_world().linear() * task.config().hinge_axis;
+  const double seat_gap = -task.travel(task.thread().seat_angle);
+  EXPECT_GT(seat_gap, 0);
   EXPECT_NEAR((lid.translation() - jars[0].pose.translation()).dot(axis),
-              task.config().object_height / 2 + task.thread().jar_height / 2 + 0.001, 1e-12);
+              task.config().object_height / 2 + task.thread().jar_height / 2 + seat_gap, 1e-12);
   for (const char* other : {"knob", "ball"}) {
     const Assets b = load_assets(kAssets, other);
     EXPECT_TRUE(Episode(b, b.task->default_goal()).sim().scenery_cylinders().empty()) << other;
   }
+}
+
+// Turned anywhere in its goal range, the lid stays above the jar, and it meets the jar's top at
+// the seat: the gap between the lid's far face and the jar is travel(angle) - travel(seat).
+TEST(JarTask, TheLidNeverSinksIntoTheJar) {
+  const Assets a = load_assets(kAssets, "jar");
+  const JarTask& task = jar_of(a);
+  Episode episode(a, task.default_goal());
+  const SceneryCylinder jar = episode.sim().scenery_cylinders().at(0);
+  const Eigen::Vector3d axis = episode.sim().hand_to_world().linear() * task.config().hinge_axis;
+  const Eigen::Vector3d start = episode.sim().object_pose().translation();
+  const Eigen::Vector3d jar_top = jar.pose.translation() + axis * task.thread().jar_height / 2;
+  const auto gap = [&](double angle) {
+    const Eigen::Vector3d face =
+        start + axis * (task.travel(angle) - task.config().object_height / 2);
+    return (face - jar_top).dot(axis);
+  };
+  EXPECT_NEAR(gap(task.thread().seat_angle), 0, 1e-12);
+  for (double angle = -4 * M_PI; angle <= 4 * M_PI; angle += 0.1) EXPECT_GT(gap(angle), 0) << angle;
 }
 
 TEST(JarTask, FrictionRisesTowardTheSeat) {
