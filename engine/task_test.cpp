@@ -267,6 +267,34 @@ TEST(TaskConfig, ShippedFilesLoad) {
               1e-12);
 }
 
+// A task file whose object is the other task's shape is refused by the task, naming the field
+// (it used to load and build a default hinged cylinder, or a sphere for the knob's pull).
+TEST(TaskConfig, ATaskRefusesTheOtherShape) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("fg_shape_test_" + std::to_string(getpid()));
+  fs::create_directories(dir / "tasks");
+  for (const char* f : {"hand.json", "world.json", "poses.json"})
+    fs::copy_file(fs::path(kAssets) / f, dir / f);
+  const auto error_loading = [&](const std::string& from, const std::string& as) -> std::string {
+    nlohmann::json d = JsonReader::parse_file(kAssets + "/tasks/" + from + ".json");
+    d["task"] = as;
+    std::ofstream((dir / "tasks" / (as + ".json")).string()) << d.dump();
+    try {
+      load_assets(dir.string(), as);
+    } catch (const AssetError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(error_loading("knob", "ball"),
+            (dir / "tasks" / "ball.json").string() +
+                ": object.shape: expected \"free_sphere\" for task ball");
+  EXPECT_EQ(error_loading("ball", "knob"),
+            (dir / "tasks" / "knob.json").string() +
+                ": object.shape: expected \"hinged_cylinder\" for task knob");
+  fs::remove_all(dir);
+}
+
 TEST(TaskConfig, BadFieldsNameFileAndField) {
   const auto dir =
       std::filesystem::temp_directory_path() / ("fg_task_test_" + std::to_string(getpid()));

@@ -7,9 +7,16 @@
 
 #include <ode/ode.h>
 
+#include "engine/asset_error.h"
 #include "engine/ode_math.h"
 
 namespace fg {
+
+BallTask::BallTask(TaskConfig config) : Task(std::move(config)) {
+  if (this->config().object_kind != ObjectKind::kFreeSphere)
+    throw AssetError(this->config().source_file, "object.shape",
+                     "expected \"free_sphere\" for task " + this->config().name);
+}
 
 double BallTask::error(const ObjectState& s, const Goal& g) const {
   return config().position_scale * position_error(s, g) + rotation_error(s, g);

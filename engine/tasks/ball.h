@@ -8,7 +8,8 @@ namespace fg {
 /// Free ball in the hand: error scale*||x - xbar|| + ||log(thetabar^-1 theta)|| (paper §4.3, §5.2).
 class BallTask : public Task {
  public:
-  using Task::Task;
+  /// Throws AssetError naming `object.shape` unless the object is a free sphere.
+  explicit BallTask(TaskConfig config);
   double error(const ObjectState& s, const Goal& g) const override;
   double rotation_error(const ObjectState& s, const Goal& g) const override;
   double position_error(const ObjectState& s, const Goal& g) const override;

@@ -6,9 +6,16 @@
 
 #include <ode/ode.h>
 
+#include "engine/asset_error.h"
 #include "engine/ode_math.h"
 
 namespace fg {
+
+AngleGoalTask::AngleGoalTask(TaskConfig config) : Task(std::move(config)) {
+  if (this->config().object_kind != ObjectKind::kHingedCylinder)
+    throw AssetError(this->config().source_file, "object.shape",
+                     "expected \"hinged_cylinder\" for task " + this->config().name);
+}
 
 HingedCylinderBody::HingedCylinderBody(const ObjectBuildContext& c, const TaskConfig& config,
                                        ::dxBody* carrier) {

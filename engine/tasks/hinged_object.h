@@ -43,7 +43,8 @@ class HingedCylinderBody : public ObjectBody {
 /// §5.1), goals uniform in the file's [angle_min, angle_max], nothing to drop.
 class AngleGoalTask : public Task {
  public:
-  using Task::Task;
+  /// Throws AssetError naming `object.shape` unless the object is a hinged cylinder.
+  explicit AngleGoalTask(TaskConfig config);
   double error(const ObjectState& s, const Goal& g) const override;
   double rotation_error(const ObjectState& s, const Goal& g) const override;
   double position_error(const ObjectState& s, const Goal& g) const override;
