@@ -129,6 +129,21 @@ CycleLibrary& CycleLibrary::operator=(const CycleLibrary& other) {
   return *this;
 }
 
+CycleLibrary::CycleLibrary(CycleLibrary&& other) noexcept
+    : params_(other.params_),
+      records_(std::move(other.records_)),
+      rotations_(std::move(other.rotations_)) {}
+
+CycleLibrary& CycleLibrary::operator=(CycleLibrary&& other) noexcept {
+  if (this == &other) return *this;
+  params_ = other.params_;
+  records_ = std::move(other.records_);
+  rotations_ = std::move(other.rotations_);
+  const std::lock_guard<std::mutex> lock(index_mutex_);
+  index_.reset();
+  return *this;
+}
+
 std::shared_ptr<const CycleLibrary::Index> CycleLibrary::index() const {
   const std::lock_guard<std::mutex> lock(index_mutex_);
   if (!index_ || index_->size() != records_.size() ||

@@ -88,8 +88,11 @@ class CycleLibrary {
  public:
   CycleLibrary() = default;
   explicit CycleLibrary(CycleLibraryParams params) : params_(params) {}
+  /// Copies and moves take the records; the k-d tree is rebuilt on first use.
   CycleLibrary(const CycleLibrary& other);
   CycleLibrary& operator=(const CycleLibrary& other);
+  CycleLibrary(CycleLibrary&& other) noexcept;
+  CycleLibrary& operator=(CycleLibrary&& other) noexcept;
   /// Adds one record.
   void add(CycleRecord r);
   /// The record whose predicted outcome is best from joint angles `q` and object state `s`
