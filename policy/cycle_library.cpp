@@ -7,6 +7,7 @@
 #include <map>
 #include <string>
 
+#include <Eigen/Eigenvalues>
 #include <nanoflann.hpp>
 
 #include "engine/task.h"
@@ -78,12 +79,15 @@ void CycleLibrary::add(CycleRecord r) {
   records_.push_back(std::move(r));
 }
 
-// The records' starts as points [q, position_weight x], searched in L2 by a k-d tree
-// (nanoflann). The library's distance ||dq|| + w ||dx|| is at least the points' L2 distance,
-// so the k nearest by L2 bound the k-th distance D, and a radius-D search holds every record
-// within D: ranking those by the library's distance gives exactly the brute-force result.
+// The records' starts as points [P (q - mean), position_weight x], P the 8 principal directions
+// of the records' joints (orthonormal rows), searched in L2 by a k-d tree (nanoflann; 11
+// dimensions prune far better than 23). The library's distance ||dq|| + w ||dx|| is at least
+// the points' L2 distance, so the k nearest points bound the k-th distance D, and a radius-D
+// search holds every record within D: ranking those by the library's distance gives exactly
+// the brute-force result.
 struct CycleLibrary::Index {
-  static constexpr int kDim = kNumJoints + 3;
+  static constexpr int kJointDirections = 8;
+  static constexpr int kDim = kJointDirections + 3;
   using Point = std::array<double, kDim>;
   struct Points {
     std::vector<Point> p;
@@ -99,19 +103,32 @@ struct CycleLibrary::Index {
 
   Index(const std::vector<CycleRecord>& records, double weight)
       : position_weight(weight), tree(kDim, points, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {
+    mean.setZero();
+    for (const CycleRecord& r : records) mean += r.q;
+    if (!records.empty()) mean /= static_cast<double>(records.size());
+    Eigen::Matrix<double, kNumJoints, kNumJoints> covariance;
+    covariance.setZero();
+    for (const CycleRecord& r : records) covariance += (r.q - mean) * (r.q - mean).transpose();
+    // Eigenvalues ascending: the last columns are the principal directions.
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, kNumJoints, kNumJoints>> eigen(
+        covariance);
+    directions = eigen.eigenvectors().rightCols<kJointDirections>().transpose();
     points.p.reserve(records.size());
-    for (const CycleRecord& r : records) points.p.push_back(point(r.q, r.position, weight));
+    for (const CycleRecord& r : records) points.p.push_back(point(r.q, r.position));
     tree.buildIndex();
   }
-  static Point point(const JointVector& q, const Eigen::Vector3d& x, double weight) {
+  Point point(const JointVector& q, const Eigen::Vector3d& x) const {
+    const Eigen::Matrix<double, kJointDirections, 1> c = directions * (q - mean);
     Point p;
-    for (int j = 0; j < kNumJoints; ++j) p[j] = q[j];
-    for (int i = 0; i < 3; ++i) p[kNumJoints + i] = weight * x[i];
+    for (int j = 0; j < kJointDirections; ++j) p[j] = c[j];
+    for (int i = 0; i < 3; ++i) p[kJointDirections + i] = position_weight * x[i];
     return p;
   }
   size_t size() const { return points.p.size(); }
 
   double position_weight;
+  JointVector mean;
+  Eigen::Matrix<double, kJointDirections, kNumJoints> directions;
   Points points;
   Tree tree;
 };
@@ -160,7 +177,7 @@ std::vector<std::pair<double, size_t>> CycleLibrary::nearest(const JointVector& 
     return (r.q - q).norm() + params_.position_weight * (r.position - x).norm();
   };
   const std::shared_ptr<const Index> tree = index();
-  const Index::Point query = Index::point(q, x, params_.position_weight);
+  const Index::Point query = tree->point(q, x);
   std::vector<size_t> first(k);
   std::vector<double> first_l2(k);
   tree->tree.knnSearch(query.data(), k, first.data(), first_l2.data());
