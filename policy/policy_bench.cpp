@@ -164,6 +164,33 @@ void BM_ShippedBallLibraryChoice(benchmark::State& state) {
 }
 BENCHMARK(BM_ShippedBallLibraryChoice)->Unit(benchmark::kMicrosecond);
 
+// One search for the 32 records nearest a start of the shipped ball library (joints moved by
+// 0.05 rad): the k-d tree (arg 1) against a scan of every record (arg 0).
+void BM_ShippedBallLibraryNearest(benchmark::State& state) {
+  const Assets assets = load_assets(FG_ASSETS_DIR, "ball");
+  const PolicyFile file = load_policy_file(shipped_policy_path(assets), assets);
+  if (file.library.empty()) {
+    state.SkipWithError("the shipped ball policy has no cycle library");
+    return;
+  }
+  std::mt19937_64 rng(4);
+  std::vector<std::pair<JointVector, Eigen::Vector3d>> queries;
+  for (int i = 0; i < 256; ++i) {
+    const CycleRecord& r = file.library.record(rng() % file.library.size());
+    JointVector q = r.q;
+    for (int j = 0; j < kNumJoints; ++j) q[j] += 0.05 * (2 * uniform01(rng) - 1);
+    queries.emplace_back(q, r.position);
+  }
+  const bool tree = state.range(0) == 1;
+  size_t i = 0;
+  for (auto _ : state) {
+    const auto& [q, x] = queries[i++ % queries.size()];
+    benchmark::DoNotOptimize(tree ? file.library.nearest(q, x)
+                                  : file.library.nearest_brute_force(q, x));
+  }
+}
+BENCHMARK(BM_ShippedBallLibraryNearest)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 }  // namespace fg
 
