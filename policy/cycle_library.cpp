@@ -141,7 +141,6 @@ CycleLibrary& CycleLibrary::operator=(const CycleLibrary& other) {
   params_ = other.params_;
   records_ = other.records_;
   rotations_ = other.rotations_;
-  const std::lock_guard<std::mutex> lock(index_mutex_);
   index_.reset();
   return *this;
 }
@@ -152,11 +151,11 @@ CycleLibrary::CycleLibrary(CycleLibrary&& other) noexcept
       rotations_(std::move(other.rotations_)) {}
 
 CycleLibrary& CycleLibrary::operator=(CycleLibrary&& other) noexcept {
+  // Like any assignment, not while another thread uses this library: no lock needed.
   if (this == &other) return *this;
   params_ = other.params_;
   records_ = std::move(other.records_);
   rotations_ = std::move(other.rotations_);
-  const std::lock_guard<std::mutex> lock(index_mutex_);
   index_.reset();
   return *this;
 }
@@ -339,32 +338,45 @@ nlohmann::json cycle_library_json(const CycleLibrary& library) {
 }
 
 void add_cycle_library_json(const JsonReader& r, CycleLibrary& library) {
+  // Joint angles (rad) and ball positions and shifts (m) within what a hand can reach: the
+  // grid (x 1e6) and the distances stay finite.
+  constexpr double kMaxAngle = 10, kMaxMetres = 1;
   const JsonReader poses = r.at("poses");
   std::vector<GaitPoses> table(poses.array_size());
   for (size_t i = 0; i < table.size(); ++i) {
-    const auto a = poses.at(i).numbers<kPoseNumbers>();
+    const JsonReader row = poses.at(i);
+    row.expect_array_size(kPoseNumbers);
     for (int p = 0; p < 3; ++p)
-      for (int j = 0; j < kNumJoints; ++j) table[i].pose[p][j] = a[p * kNumJoints + j];
+      for (int j = 0; j < kNumJoints; ++j)
+        table[i].pose[p][j] = row.at(p * kNumJoints + j).number_in(-kMaxAngle, kMaxAngle);
   }
   const JsonReader records = r.at("records");
-  for (size_t n = 0; n < records.array_size(); ++n) {
+  // Every record is read before any is added: a bad file leaves the library as it was.
+  std::vector<CycleRecord> read(records.array_size());
+  for (size_t n = 0; n < read.size(); ++n) {
     const JsonReader row = records.at(n);
-    const auto a = row.numbers<kRecordNumbers>();
-    CycleRecord c;
-    for (int j = 0; j < kNumJoints; ++j) c.q[j] = a[j];
-    for (int j = 0; j < kNumJoints; ++j) c.q_end[j] = a[kNumJoints + j];
+    row.expect_array_size(kRecordNumbers);
+    CycleRecord& c = read[n];
+    for (int j = 0; j < kNumJoints; ++j) c.q[j] = row.at(j).number_in(-kMaxAngle, kMaxAngle);
+    for (int j = 0; j < kNumJoints; ++j)
+      c.q_end[j] = row.at(kNumJoints + j).number_in(-kMaxAngle, kMaxAngle);
     const int v = 2 * kNumJoints;
-    c.position = Eigen::Vector3d(a[v], a[v + 1], a[v + 2]);
-    c.rotation = Eigen::Vector3d(a[v + 3], a[v + 4], a[v + 5]);
-    c.shift = Eigen::Vector3d(a[v + 6], a[v + 7], a[v + 8]);
+    const auto vector_at = [&row](int first, double limit) {
+      return Eigen::Vector3d(row.at(first).number_in(-limit, limit),
+                             row.at(first + 1).number_in(-limit, limit),
+                             row.at(first + 2).number_in(-limit, limit));
+    };
+    c.position = vector_at(v, kMaxMetres);
+    c.rotation = vector_at(v + 3, 4);
+    c.shift = vector_at(v + 6, kMaxMetres);
     if (c.rotation.norm() > M_PI + 1e-5)
       row.at(v + 3).fail("expected a rotation vector no longer than pi");
-    const long dropped = row.at(v + 9).integer_in(0, 1);
-    c.dropped = dropped == 1;
+    c.dropped = row.at(v + 9).integer_in(0, 1) == 1;
+    if (table.empty()) poses.fail("expected the poses the records name");
     const long pose = row.at(v + 10).integer_in(0, static_cast<long>(table.size()) - 1);
     c.poses = table[static_cast<size_t>(pose)];
-    library.add(std::move(c));
   }
+  for (CycleRecord& c : read) library.add(std::move(c));
 }
 
 }  // namespace fg

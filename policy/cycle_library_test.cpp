@@ -199,6 +199,17 @@ TEST(CycleLibrary, BadRecordsAreNamed) {
   nlohmann::json short_row = j;
   short_row["records"][0].erase(0);
   EXPECT_NE(error(short_row).find("cycles.records[0]"), std::string::npos);
+  nlohmann::json far = j;
+  far["records"][0][2 * kNumJoints] = 1e303;  // a position the micro grid would make infinite
+  EXPECT_NE(error(far).find("cycles.records[0][40]"), std::string::npos) << error(far);
+  // A bad second record leaves the library without the good first one.
+  nlohmann::json second_bad = j;
+  second_bad["records"].push_back(j["records"][0]);
+  second_bad["records"][1][2 * kNumJoints + 9] = 2;
+  CycleLibrary target;
+  EXPECT_THROW(add_cycle_library_json(JsonReader(second_bad, "p.json", "cycles"), target),
+               AssetError);
+  EXPECT_TRUE(target.empty());
 }
 
 }  // namespace

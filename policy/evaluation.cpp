@@ -40,11 +40,12 @@ uint64_t goal_perturb_seed(const EvalParams& p, size_t goal_index) {
 namespace {
 
 GoalResult run_goal(const Assets& assets, const ActionSource& source, const Goal& goal,
-                    const EvalParams& p, uint64_t perturb_seed) {
+                    const EvalParams& p, uint64_t perturb_seed,
+                    std::vector<CycleRecord>* recorded) {
   Episode episode(assets, goal);
   Perturber perturber(p.perturb, perturb_seed, assets.task->config().object_radius);
   CycleRecorder recorder;
-  episode.set_action_source(p.record_cycles ? recorder.tap(source) : source);
+  episode.set_action_source(recorded ? recorder.tap(source) : source);
   const Task& task = *assets.task;
   GoalResult r;
   r.goal = goal;
@@ -63,7 +64,7 @@ GoalResult run_goal(const Assets& assets, const ActionSource& source, const Goal
   const ObjectState s = episode.sim().object_state();
   r.dropped = episode.stats().dropped;
   recorder.finish(episode);
-  r.recorded = std::move(recorder.records());
+  if (recorded) *recorded = std::move(recorder.records());
   r.success = inside && !r.dropped;
   if (!r.success) r.time_to_goal = -1;
   r.cycles = episode.controller().cycles;
@@ -88,8 +89,11 @@ double percentile(std::vector<double> v, double q) {
 
 std::vector<GoalResult> evaluate_goals(const Assets& assets, const PolicyFile& policy,
                                        const std::vector<Goal>& goals, const EvalParams& params,
-                                       int threads, const RefineParams& refine) {
+                                       int threads, const RefineParams& refine,
+                                       std::vector<std::vector<CycleRecord>>* recorded) {
   std::vector<GoalResult> results(goals.size());
+  if (recorded) recorded->assign(goals.size(), {});
+  const auto goal_records = [recorded](size_t i) { return recorded ? &(*recorded)[i] : nullptr; };
   // In an MPI job each rank runs its share of the goals, then all exchange: a goal's result
   // depends on its index alone, so the results are those of one process.
   const auto [first, last] = cluster_share(goals.size());
@@ -100,8 +104,8 @@ std::vector<GoalResult> evaluate_goals(const Assets& assets, const PolicyFile& p
       RefineParams goal_refine = refine;
       goal_refine.seed = refine.seed + i;
       PolicyDriver driver(assets, policy, goal_refine, PlannerClock::kBudgeted, threads);
-      results[i] =
-          run_goal(assets, driver.source(), goals[i], params, goal_perturb_seed(params, i));
+      results[i] = run_goal(assets, driver.source(), goals[i], params, goal_perturb_seed(params, i),
+                            goal_records(i));
       results[i].planner = driver.planner()->stats();
     }
   } else {
@@ -109,7 +113,8 @@ std::vector<GoalResult> evaluate_goals(const Assets& assets, const PolicyFile& p
     std::atomic<size_t> next{first};
     auto work = [&, last = last] {
       for (size_t i; (i = next++) < last;)
-        results[i] = run_goal(assets, source, goals[i], params, goal_perturb_seed(params, i));
+        results[i] = run_goal(assets, source, goals[i], params, goal_perturb_seed(params, i),
+                              goal_records(i));
     };
     std::vector<std::thread> pool;
     for (int t = 1; t < threads; ++t) pool.emplace_back(work);
@@ -121,7 +126,8 @@ std::vector<GoalResult> evaluate_goals(const Assets& assets, const PolicyFile& p
 }
 
 GoalResult run_sequential_goal(Episode& episode, PolicyDriver& driver, Perturber& perturber,
-                               const Goal& goal, const EvalParams& p, CycleRecorder* recorder) {
+                               const Goal& goal, const EvalParams& p, CycleRecorder* recorder,
+                               std::vector<CycleRecord>* recorded) {
   const Task& task = episode.task();
   const int pushes_before = perturber.pushes();
   const int nan_resets_before = episode.sim().warnings().nan_resets;
@@ -155,7 +161,7 @@ GoalResult run_sequential_goal(Episode& episode, PolicyDriver& driver, Perturber
   r.time_to_goal = r.success ? inside_since - start : -1;
   if (recorder) {
     if (r.dropped) recorder->finish(episode);
-    r.recorded = std::move(recorder->records());
+    if (recorded) *recorded = std::move(recorder->records());
     recorder->records().clear();
   }
   r.cycles = episode.controller().cycles - cycles_before;
@@ -174,22 +180,33 @@ GoalResult run_sequential_goal(Episode& episode, PolicyDriver& driver, Perturber
 
 std::vector<GoalResult> evaluate_sequential(const Assets& assets, const PolicyFile& policy,
                                             const std::vector<Goal>& goals, const EvalParams& p,
-                                            int threads, const RefineParams& refine) {
+                                            int threads, const RefineParams& refine,
+                                            std::vector<std::vector<CycleRecord>>* recorded) {
   std::vector<GoalResult> results;
+  if (recorded) recorded->clear();
   if (goals.empty()) return results;
   Episode episode(assets, goals[0]);
   PolicyDriver driver(assets, policy, refine, PlannerClock::kBudgeted, threads);
   CycleRecorder recorder;
-  episode.set_action_source(p.record_cycles ? recorder.tap(driver.source()) : driver.source());
+  episode.set_action_source(recorded ? recorder.tap(driver.source()) : driver.source());
   // One stream of pushes over the whole sequence, as a user's hand would give them.
   Perturber perturber(p.perturb, goal_perturb_seed(p, 0), assets.task->config().object_radius);
+  bool put_back = false;
   for (const Goal& goal : goals) {
+    // A dropped ball goes back to the start, its first cycle chosen for the goal it now has.
+    if (put_back) {
+      episode.set_goal(goal);
+      episode.reset();
+      put_back = false;
+    }
+    std::vector<CycleRecord> cycles;
     results.push_back(run_sequential_goal(episode, driver, perturber, goal, p,
-                                          p.record_cycles ? &recorder : nullptr));
+                                          recorded ? &recorder : nullptr, &cycles));
+    if (recorded) recorded->push_back(std::move(cycles));
     if (results.back().success) continue;
     if (!p.continue_after_failure) break;
-    // A dropped ball goes back to the start; a missed goal is left where it is.
-    if (results.back().dropped) episode.reset();
+    // A missed goal is left where it is.
+    put_back = results.back().dropped;
   }
   return results;
 }

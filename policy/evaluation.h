@@ -28,8 +28,6 @@ struct EvalParams {
   PerturbParams perturb;
   /// Seed of the pushes; goal i's come from (perturb_seed, i).
   uint64_t perturb_seed = 1;
-  /// Record every cycle each goal ran (GoalResult::recorded).
-  bool record_cycles = false;
   /// Sequential mode: go on to the next goal after a failed one (a dropped ball is put back at
   /// the start) instead of ending the run.
   bool continue_after_failure = false;
@@ -61,8 +59,6 @@ struct GoalResult {
   uint64_t state_hash = 0;
   /// Pushes the object received during this goal.
   int pushes = 0;
-  /// With EvalParams::record_cycles: the cycles this goal ran and what they did.
-  std::vector<CycleRecord> recorded;
 };
 
 /// Summary over goals.
@@ -87,9 +83,12 @@ bool within_tolerance(const Task& task, const EvalParams& p, const ObjectState& 
 /// for any thread count. With refinement on, goals run one at a time and the threads run the
 /// pipelined planner's searches (budgeted: deterministic). In an MPI job the goals are split
 /// over the ranks and every rank returns all the results, the same as one process's.
+/// With `recorded`, also the cycles each goal ran and what they did, in goal order (kept out of
+/// GoalResult, which MPI ranks exchange as bytes; in an MPI job only this rank's goals have them).
 std::vector<GoalResult> evaluate_goals(const Assets& assets, const PolicyFile& policy,
                                        const std::vector<Goal>& goals, const EvalParams& params,
-                                       int threads, const RefineParams& refine = {});
+                                       int threads, const RefineParams& refine = {},
+                                       std::vector<std::vector<CycleRecord>>* recorded = nullptr);
 
 /// The stream of pushes of goal `goal_index` (a sequence uses goal 0's throughout).
 uint64_t goal_perturb_seed(const EvalParams& p, size_t goal_index);
@@ -97,18 +96,20 @@ uint64_t goal_perturb_seed(const EvalParams& p, size_t goal_index);
 /// Sets `goal` on a running episode and steps until it has been held for `hold_seconds`, the
 /// object drops, or `seconds` pass; the figures (pushes, NaN resets, planner counts) are this
 /// goal's own. The episode's action source must be `driver`'s (tapped by `recorder` when one is
-/// given: the cycles that end during this goal go to GoalResult::recorded).
+/// given: the cycles that end during this goal are moved to `recorded`).
 GoalResult run_sequential_goal(Episode& episode, PolicyDriver& driver, Perturber& perturber,
                                const Goal& goal, const EvalParams& p,
-                               CycleRecorder* recorder = nullptr);
+                               CycleRecorder* recorder = nullptr,
+                               std::vector<CycleRecord>* recorded = nullptr);
 
 /// Runs the goals one after another in one episode, moving to the next after `hold_seconds`
 /// inside the tolerance; a goal not reached in `seconds` ends the run (unless
 /// `continue_after_failure`).
-std::vector<GoalResult> evaluate_sequential(const Assets& assets, const PolicyFile& policy,
-                                            const std::vector<Goal>& goals,
-                                            const EvalParams& params, int threads = 1,
-                                            const RefineParams& refine = {});
+/// With `recorded`, also each goal's cycles, as evaluate_goals.
+std::vector<GoalResult> evaluate_sequential(
+    const Assets& assets, const PolicyFile& policy, const std::vector<Goal>& goals,
+    const EvalParams& params, int threads = 1, const RefineParams& refine = {},
+    std::vector<std::vector<CycleRecord>>* recorded = nullptr);
 
 /// Success rate (over all goals and over those not met at the start), time-to-goal
 /// percentiles over successes, mean cycles and drops.

@@ -41,38 +41,39 @@ LibraryStage LibraryTrainer::run_stage(int stage, PolicyFile& policy) const {
   std::mt19937_64 rng(seed_ * 1000003ull + static_cast<uint64_t>(stage));
   std::vector<Goal> goals;
   for (int i = 0; i < goal_count; ++i) goals.push_back(assets_.task->sample_goal(rng));
-  EvalParams eval = load_eval_params(assets_.task->config());
-  eval.record_cycles = true;
+  const EvalParams eval = load_eval_params(assets_.task->config());
   // The base and planner stages run the base policy's k-NN actions (the planner refines them);
   // the rounds run the library grown so far.
   const PolicyFile& runner = stage <= 1 ? base_ : policy;
   const RefineParams refine = stage == 1 ? refine_ : RefineParams{};
   const bool sequential = stage >= 2 + params_.rounds;
+  std::vector<std::vector<CycleRecord>> recorded;
   const std::vector<GoalResult> results =
-      sequential ? run_sequences(goals, runner, eval)
-                 : evaluate_goals(assets_, runner, goals, eval, threads_, refine);
+      sequential ? run_sequences(goals, runner, eval, recorded)
+                 : evaluate_goals(assets_, runner, goals, eval, threads_, refine, &recorded);
   LibraryStage s;
   s.name = stage_name(stage);
   s.goals = goal_count;
   const EvalSummary summary = summarize(results);
   s.success_rate_nontrivial = summary.success_rate_nontrivial;
   s.drops = summary.drops;
-  for (const GoalResult& r : results) {
-    for (const CycleRecord& c : r.recorded) policy.library.add(c);
-    s.records += static_cast<int>(r.recorded.size());
+  for (const std::vector<CycleRecord>& goal : recorded) {
+    for (const CycleRecord& c : goal) policy.library.add(c);
+    s.records += static_cast<int>(goal.size());
   }
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return s;
 }
 
-std::vector<GoalResult> LibraryTrainer::run_sequences(const std::vector<Goal>& goals,
-                                                      const PolicyFile& policy,
-                                                      const EvalParams& eval) const {
+std::vector<GoalResult> LibraryTrainer::run_sequences(
+    const std::vector<Goal>& goals, const PolicyFile& policy, const EvalParams& eval,
+    std::vector<std::vector<CycleRecord>>& recorded) const {
   EvalParams p = eval;
   p.continue_after_failure = true;
   const size_t per = static_cast<size_t>(params_.goals_per_sequence);
   const size_t count = (goals.size() + per - 1) / per;
   std::vector<std::vector<GoalResult>> done(count);
+  std::vector<std::vector<std::vector<CycleRecord>>> cycles(count);
   // Each sequence is one episode of its own: the results, in goal order, do not depend on
   // which thread ran which.
   std::atomic<size_t> next{0};
@@ -81,7 +82,8 @@ std::vector<GoalResult> LibraryTrainer::run_sequences(const std::vector<Goal>& g
       const auto first = goals.begin() + static_cast<std::ptrdiff_t>(i * per);
       const auto last =
           goals.begin() + static_cast<std::ptrdiff_t>(std::min(goals.size(), (i + 1) * per));
-      done[i] = evaluate_sequential(assets_, policy, std::vector<Goal>(first, last), p);
+      done[i] = evaluate_sequential(assets_, policy, std::vector<Goal>(first, last), p, 1, {},
+                                    &cycles[i]);
     }
   };
   std::vector<std::thread> pool;
@@ -89,8 +91,11 @@ std::vector<GoalResult> LibraryTrainer::run_sequences(const std::vector<Goal>& g
   work();
   for (std::thread& t : pool) t.join();
   std::vector<GoalResult> results;
-  for (std::vector<GoalResult>& d : done)
-    for (GoalResult& r : d) results.push_back(std::move(r));
+  recorded.clear();
+  for (size_t i = 0; i < count; ++i) {
+    for (GoalResult& r : done[i]) results.push_back(std::move(r));
+    for (std::vector<CycleRecord>& c : cycles[i]) recorded.push_back(std::move(c));
+  }
   return results;
 }
 

@@ -49,9 +49,11 @@ class LibraryTrainer {
   LibraryStage run_stage(int stage, PolicyFile& policy) const;
 
  private:
-  /// The stage's goals in sequences of goals_per_sequence, the sequences in parallel.
+  /// The stage's goals in sequences of goals_per_sequence, the sequences in parallel; each
+  /// goal's cycles go to `recorded`, in goal order.
   std::vector<GoalResult> run_sequences(const std::vector<Goal>& goals, const PolicyFile& policy,
-                                        const EvalParams& eval) const;
+                                        const EvalParams& eval,
+                                        std::vector<std::vector<CycleRecord>>& recorded) const;
 
   const Assets& assets_;
   const PolicyFile& base_;

@@ -73,8 +73,14 @@ TEST(LibraryTraining, StagesAddTheirCyclesTheSameForAnyThreadCount) {
   }
   ASSERT_EQ(records[0].size(), records[1].size());
   for (size_t i = 0; i < records[0].size(); ++i) {
-    EXPECT_EQ(records[0][i].q, records[1][i].q);
-    EXPECT_EQ(records[0][i].rotation, records[1][i].rotation);
+    const CycleRecord &a = records[0][i], &b = records[1][i];
+    EXPECT_EQ(a.q, b.q);
+    EXPECT_EQ(a.q_end, b.q_end);
+    EXPECT_EQ(a.position, b.position);
+    EXPECT_EQ(a.rotation, b.rotation);
+    EXPECT_EQ(a.shift, b.shift);
+    EXPECT_EQ(a.dropped, b.dropped);
+    EXPECT_TRUE(same_poses(a.poses, b.poses)) << i;
   }
 }
 
@@ -84,13 +90,14 @@ TEST(LibraryTraining, AnEpisodesRecordsChainEndToStart) {
   const Assets assets = load_assets(FG_ASSETS_DIR, "ball");
   const PolicyFile base = base_policy(assets);
   EvalParams eval = load_eval_params(assets.task->config());
-  eval.record_cycles = true;
   eval.seconds = 2;
   Goal far;
   far.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(1.3, Eigen::Vector3d(1, 1, 0).normalized()));
-  const std::vector<GoalResult> r = evaluate_goals(assets, base, {far}, eval, 1);
+  std::vector<std::vector<CycleRecord>> recorded;
+  const std::vector<GoalResult> r = evaluate_goals(assets, base, {far}, eval, 1, {}, &recorded);
   ASSERT_EQ(r.size(), 1u);
-  const std::vector<CycleRecord>& cycles = r[0].recorded;
+  ASSERT_EQ(recorded.size(), 1u);
+  const std::vector<CycleRecord>& cycles = recorded[0];
   ASSERT_GE(cycles.size(), 2u);
   EXPECT_LE(static_cast<int>(cycles.size()), r[0].cycles + 1);
   for (size_t i = 1; i < cycles.size(); ++i)

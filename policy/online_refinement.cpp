@@ -101,11 +101,15 @@ RefinedCycle refine_cycle(RolloutPool& pool, const PolicyFile& policy, const Lea
   const PolicyState feature = policy_state(sim, goal);
   // The policy's stored action (its library's recorded cycle when it has one) is where the
   // search starts.
-  const GaitPoses stored = stored_poses(policy, hand, sim, goal);
-  const ActionVector start_action =
-      policy.library.empty()
-          ? policy.policy.action(feature)
-          : encode_action(policy.basis, stored.pose[0], stored.pose[1], stored.pose[2]);
+  ActionVector start_action;
+  GaitPoses stored;
+  if (policy.library.empty()) {
+    start_action = policy.policy.action(feature);
+    stored = decode_action(policy.basis, hand, start_action);
+  } else {
+    stored = stored_poses(policy, hand, sim, goal);
+    start_action = encode_action(policy.basis, stored.pose[0], stored.pose[1], stored.pose[2]);
+  }
   RolloutSettings settings = setup.rollout;
   settings.value = policy_value_function(policy.policy);
   const std::vector<ScoredStart> starts = scored_starts(start, goal, params.jitter, seed);

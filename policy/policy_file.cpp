@@ -65,8 +65,10 @@ uint64_t asset_hash(const Assets& assets) {
   // The task file as canonical JSON without the usage-only sections.
   nlohmann::json task = assets.task->config().document;
   for (const char* section : kUnhashedTaskSections) task.erase(section);
-  // When a hold at the goal ends is not part of training either: a rollout ends as soon as a
-  // hold begins (policy/rollout.cpp).
+  // When a hold at the goal ends does not change what a policy maps states to: value
+  // iteration's rollouts end as soon as a hold begins (policy/rollout.cpp). Aggregation and
+  // library episodes do hold and resume, so a retrain after changing it may differ; a trained
+  // policy stays valid.
   if (task.contains("controller")) task["controller"].erase("resume_ratio");
   hash_bytes(h, task.dump());
   return h;

@@ -2,7 +2,7 @@
 # The shipped ball policy's recipe: value iteration, five dataset aggregations, then the cycle
 # library grown on top (README, "Shipped policies"). Every step is deterministic for its seed
 # and resumable: run the script again after a stop and it continues from the last finished
-# step's output and the running step's checkpoint. About 85 min on 2 cores.
+# step's output and the running step's checkpoint. About 80 min on 2 cores.
 #
 #   scripts/train_ball.sh [WORK_DIR] [THREADS]     # then: cp WORK_DIR/ball_library.json assets/policies/ball.json
 #

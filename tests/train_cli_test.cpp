@@ -117,8 +117,8 @@ std::vector<std::string> library_args(const std::string& assets, const std::stri
           "--quiet",     "--out", out};
 }
 
-// `train --library`: killed after its first stage and resumed, it writes the library an
-// uninterrupted run writes; every stage is in the log.
+// `train --library`: killed after its first stage and resumed (on one thread instead of two), it
+// writes the library an uninterrupted run writes; every stage is in the log.
 TEST_F(TrainCli, KilledAndResumedLibraryRunEqualsAnUninterruptedOne) {
   const std::string assets = tiny_library_assets(dir);
   const std::string a = (dir / "a.json").string(), b = (dir / "b.json").string();
@@ -133,6 +133,7 @@ TEST_F(TrainCli, KilledAndResumedLibraryRunEqualsAnUninterruptedOne) {
   ASSERT_EQ(wait_exit(pid), 128 + SIGKILL) << "the run finished before it could be killed";
   ASSERT_FALSE(fs::exists(b));
   std::vector<std::string> resume = library_args(assets, b);
+  resume[11] = "1";  // resumed on one thread: the same records
   resume.push_back("--resume");
   ASSERT_EQ(wait_exit(spawn(resume)), 0);
   const nlohmann::json pa = read_json(a), pb = read_json(b);

@@ -140,16 +140,32 @@ int aggregate(const TrainOptions& o) {
   return 0;
 }
 
-// The training numbers and seed a library run was started with, to check a resume against.
-nlohmann::json library_run_settings(const TrainOptions& o, const LibraryTrainingParams& p) {
-  return {{"base", o.library},
-          {"seed", o.seed},
-          {"base_goals", p.base_goals},
-          {"planner_goals", p.planner_goals},
-          {"rounds", p.rounds},
-          {"goals_per_round", p.goals_per_round},
-          {"sequential_rounds", p.sequential_rounds},
-          {"goals_per_sequence", p.goals_per_sequence}};
+// What a library run's result depends on besides the assets (checked by the policy's hash): the
+// base policy, the seed, the training and scoring numbers, the planner stage's search. A resume
+// must find them unchanged.
+nlohmann::json library_run_settings(const TrainOptions& o, const PolicyFile& base,
+                                    const LibraryTrainingParams& p, const CycleLibraryParams& c,
+                                    const RefineParams& r) {
+  return {
+      {"base", o.library},
+      {"base_states", base.policy.size()},
+      {"base_value_sum",
+       [&] {
+         double sum = 0;
+         for (int i = 0; i < base.policy.size(); ++i) sum += base.policy.stored_value(i);
+         return sum;
+       }()},
+      {"seed", o.seed},
+      {"base_goals", p.base_goals},
+      {"planner_goals", p.planner_goals},
+      {"rounds", p.rounds},
+      {"goals_per_round", p.goals_per_round},
+      {"sequential_rounds", p.sequential_rounds},
+      {"goals_per_sequence", p.goals_per_sequence},
+      {"scoring",
+       {c.k, c.position_weight, c.distance_cost, c.drop_cost, c.position_slack, c.position_cost,
+        c.lookahead}},
+      {"planner", {r.generations, r.lambda, r.sigma, r.seed, r.rollouts_per_second, r.neighbours}}};
 }
 
 nlohmann::json stage_json(const LibraryStage& s) {
@@ -180,17 +196,23 @@ int grow_library(const TrainOptions& o) {
   const std::string log = o.out + ".library.csv";
   clear_stale_temp_files(o.out);
 
-  const LibraryTrainer trainer(assets, base, params, load_refine_params(task), threads, o.seed);
-  const nlohmann::json settings = library_run_settings(o, params);
-  PolicyFile policy = trainer.start(load_cycle_library_params(task));
+  const RefineParams refine = load_refine_params(task);
+  const CycleLibraryParams scoring = load_cycle_library_params(task);
+  const LibraryTrainer trainer(assets, base, params, refine, threads, o.seed);
+  const nlohmann::json settings = library_run_settings(o, base, params, scoring, refine);
+  PolicyFile policy = trainer.start(scoring);
   std::vector<LibraryStage> stages;
   if (o.resume && std::filesystem::exists(checkpoint)) {
     policy = load_policy_file(checkpoint, assets);
+    if (!policy.training.contains("library_run"))
+      throw std::invalid_argument(checkpoint +
+                                  ": is not the checkpoint of a `train --library` run; remove it "
+                                  "or drop --resume");
     const nlohmann::json& run = policy.training.at("library_run");
     if (run.at("settings") != settings)
       throw std::invalid_argument(checkpoint +
-                                  ": was started with another base, seed or library section; "
-                                  "remove it or drop --resume");
+                                  ": was started with another base, seed, library or refine "
+                                  "section; remove it or drop --resume");
     for (const nlohmann::json& s : run.at("stages"))
       stages.push_back({s.at("stage"), s.at("goals"), s.at("success_rate_nontrivial"),
                         s.at("drops"), s.at("records"), s.at("seconds")});
@@ -231,6 +253,11 @@ int grow_library(const TrainOptions& o) {
 int train(const TrainOptions& o) {
   if (!o.aggregate.empty() && !o.library.empty())
     throw std::invalid_argument("train: give --aggregate or --library, not both");
+  if (o.aggregate.empty() &&
+      (o.rounds > 0 || o.teacher_rounds >= 0 || o.goals > 0 || o.goals_per_episode > 0))
+    throw std::invalid_argument(
+        "train: --rounds, --teacher-rounds, --goals and --goals-per-episode apply to "
+        "--aggregate (a --library run takes its rounds from the task's \"library\" section)");
   if (!o.aggregate.empty()) return aggregate(o);
   if (!o.library.empty()) return grow_library(o);
   const Assets assets = load_cli_assets(o.assets, o.task);

@@ -1,5 +1,6 @@
 #include "engine/tasks/jar.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <ode/ode.h>
@@ -79,7 +80,8 @@ JarTask::JarTask(TaskConfig config) : AngleGoalTask(std::move(config)) {
   const JsonReader t = thread.at("thread");
   thread_.pitch = t.at("pitch").number_in(1e-4, 0.02);
   const double min_goal = this->config().goal_angle_min;
-  thread_.seat_angle = t.at("seat_angle").number_in(-200, min_goal);
+  // Below the goal range and below the start, so the jar's top lies under the lid (JarBody).
+  thread_.seat_angle = t.at("seat_angle").number_in(-200, std::min(min_goal, -0.01));
   thread_.seat_torque = t.at("seat_torque").number_in(0, 10);
   thread_.seat_width = t.at("seat_width").number_in(0.01, 10);
   thread_.jar_radius = t.at("jar_radius").number_in(0.005, 0.2);
