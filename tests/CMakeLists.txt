@@ -39,7 +39,9 @@ add_test(NAME regression_suite
          COMMAND fingergait regress ${CMAKE_CURRENT_SOURCE_DIR}/regression/suite.json --threads 2
                  --junit ${CMAKE_CURRENT_BINARY_DIR}/regression-junit.xml
                  --json ${CMAKE_CURRENT_BINARY_DIR}/regression-results.json)
-set_tests_properties(regression_suite PROPERTIES TIMEOUT 120)
+# 56 s on 2 idle cores; several times that in the ASan + UBSan build (scripts/sanitizers.sh),
+# where 120 s ran out once the ball's sequential planner case ran 55 goals instead of 6.
+set_tests_properties(regression_suite PROPERTIES TIMEOUT 900)
 
 # scripts/report.py on a small eval: the page names only PNGs that exist and decode. Debian's
 # python3-matplotlib serves the system interpreter, not one earlier on PATH.
