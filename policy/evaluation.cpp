@@ -217,6 +217,7 @@ EvalSummary summarize(const std::vector<GoalResult>& results) {
   std::vector<double> times;
   double cycles = 0;
   bool streak = true;
+  int run = 0;
   int nontrivial_successes = 0;
   for (const GoalResult& r : results) {
     if (r.success) times.push_back(r.time_to_goal);
@@ -226,6 +227,8 @@ EvalSummary summarize(const std::vector<GoalResult>& results) {
     s.drops += r.dropped ? 1 : 0;
     streak = streak && r.success;
     if (streak) ++s.consecutive_successes;
+    run = r.success ? run + 1 : 0;
+    s.longest_streak = std::max(s.longest_streak, run);
   }
   s.success_rate = static_cast<double>(times.size()) / results.size();
   const int nontrivial = static_cast<int>(results.size()) - s.already_met;

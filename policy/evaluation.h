@@ -74,6 +74,8 @@ struct EvalSummary {
   double success_rate_nontrivial = -1;
   /// Sequential mode: goals reached in a row from the first.
   int consecutive_successes = 0;
+  /// The most goals reached in a row anywhere in the list.
+  int longest_streak = 0;
 };
 
 /// True when the state is within the task's success tolerance of the goal.

@@ -1,5 +1,5 @@
 // Eval bookkeeping (policy/evaluation.cpp): goals met at the start are counted apart and left
-// out of the non-trivial success rate.
+// out of the non-trivial success rate; a sequence's streaks.
 #include "policy/evaluation.h"
 
 #include <gtest/gtest.h>
@@ -30,6 +30,14 @@ TEST(Summarize, EveryGoalMetAtTheStartHasNoNontrivialRate) {
   const EvalSummary s = summarize({result(true, true)});
   EXPECT_EQ(s.already_met, 1);
   EXPECT_EQ(s.success_rate_nontrivial, -1);
+}
+
+TEST(Summarize, TheFirstAndTheLongestStreakOfASequence) {
+  const EvalSummary s = summarize({result(true, false), result(true, true), result(false, false),
+                                   result(true, false), result(true, false), result(true, false),
+                                   result(false, false, true), result(true, false)});
+  EXPECT_EQ(s.consecutive_successes, 2);
+  EXPECT_EQ(s.longest_streak, 3);
 }
 
 }  // namespace

@@ -24,6 +24,7 @@ struct EvalOptions {
   std::string goals_file;
   double seconds = 0;
   bool sequential = false;
+  bool keep_going = false;
   int threads = 0;
   bool json = false;
   std::string assets;
@@ -39,6 +40,7 @@ int evaluate(const EvalOptions& o, nlohmann::json* report_out = nullptr) {
   const PolicyFile policy = load_policy_or_shipped(o.policy, assets);
   EvalParams params = load_eval_params(assets.task->config());
   if (o.seconds > 0) params.seconds = o.seconds;
+  params.continue_after_failure = o.keep_going;
   const bool perturbing = o.perturb || o.perturb_rate || o.perturb_impulse;
   if (perturbing) {
     params.perturb = load_perturb_params(assets.task->config());
@@ -93,7 +95,10 @@ int evaluate(const EvalOptions& o, nlohmann::json* report_out = nullptr) {
                             {"wall_seconds", wall},
                             {"episodes_per_second", results.size() / std::max(wall, 1e-9)},
                             {"state_hash", hash_hex(combined_state_hash(results))}};
-  if (o.sequential) summary["consecutive_successes"] = s.consecutive_successes;
+  if (o.sequential) {
+    summary["consecutive_successes"] = s.consecutive_successes;
+    summary["longest_streak"] = s.longest_streak;
+  }
   if (perturbing) {
     int pushes = 0;
     for (const GoalResult& r : results) pushes += r.pushes;
@@ -124,7 +129,10 @@ int evaluate(const EvalOptions& o, nlohmann::json* report_out = nullptr) {
             << " goals reached (" << s.already_met << " met at the start; "
             << s.success_rate_nontrivial * 100 << "% of the others)"
             << (o.sequential
-                    ? " in sequence (" + std::to_string(s.consecutive_successes) + " in a row)"
+                    ? " in sequence (" + std::to_string(s.consecutive_successes) + " in a row" +
+                          (o.keep_going ? ", longest streak " + std::to_string(s.longest_streak)
+                                        : std::string()) +
+                          ")"
                     : "")
             << ", median time to goal " << s.median_time_to_goal << " s (p90 " << s.p90_time_to_goal
             << " s), " << s.mean_cycles << " cycles per goal, " << s.drops << " drops; " << wall
@@ -145,7 +153,12 @@ void define_eval_command(CLI::App& app, const std::shared_ptr<EvalOptions>& opts
       cmd->add_option("--goals-file", opts->goals_file, "One JSON goal per line")->excludes(goals);
   cmd->add_option("--seconds", opts->seconds, "Simulated seconds per goal (default: the task's)")
       ->check(CLI::PositiveNumber);
-  cmd->add_flag("--sequential", opts->sequential, "Next goal on success without resetting");
+  auto* sequential =
+      cmd->add_flag("--sequential", opts->sequential, "Next goal on success without resetting");
+  cmd->add_flag("--keep-going", opts->keep_going,
+                "In a sequence, go on after a missed goal (a dropped ball starts again from the "
+                "start pose) instead of stopping")
+      ->needs(sequential);
   add_threads_option(*cmd, opts->threads, "Episodes in parallel (default: all cores)");
   cmd->add_flag("--json", opts->json, "Print one JSON object");
   add_refine_options(*cmd, opts->refine);

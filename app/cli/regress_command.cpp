@@ -41,7 +41,7 @@ struct RegressOptions {
 enum class FieldKind { kNumber, kCount, kHash };
 
 // Every field an eval summary can report (app/cli/eval_command.cpp builds it); nested objects
-// by dotted path. consecutive_successes needs --sequential; the simulated and planner figures
+// by dotted path. consecutive_successes and longest_streak need --sequential; the simulated and planner figures
 // need --refine.
 const std::map<std::string, FieldKind>& summary_fields() {
   static const std::map<std::string, FieldKind> fields = {
@@ -58,6 +58,7 @@ const std::map<std::string, FieldKind>& summary_fields() {
       {"episodes_per_second", FieldKind::kNumber},
       {"state_hash", FieldKind::kHash},
       {"consecutive_successes", FieldKind::kCount},
+      {"longest_streak", FieldKind::kCount},
       {"pushes", FieldKind::kCount},
       {"simulated_seconds", FieldKind::kNumber},
       {"wall_per_simulated_second", FieldKind::kNumber},
@@ -407,8 +408,8 @@ CaseResult run_case(const Suite& suite, const SuiteCase& c) {
     const nlohmann::json* measured = find_field(result.summary, e.field);
     if (!measured) {
       throw AssetError(suite.file, c.where + ".expect." + e.field,
-                       "this case's eval does not report it (consecutive_successes needs "
-                       "--sequential, planner and simulated figures --refine)");
+                       "this case's eval does not report it (consecutive_successes and "
+                       "longest_streak need --sequential, planner and simulated figures --refine)");
     }
     result.outcomes.push_back({&e, *measured, meets(e, *measured)});
   }
