@@ -39,6 +39,11 @@ struct GaitPoses {
   std::array<JointVector, 3> pose;
 };
 
+/// The same three poses, number for number.
+inline bool operator==(const GaitPoses& a, const GaitPoses& b) { return a.pose == b.pose; }
+/// Some number of the poses differs.
+inline bool operator!=(const GaitPoses& a, const GaitPoses& b) { return !(a == b); }
+
 /// Thresholds of the phase machine (task data, "controller" section).
 struct ControllerParams {
   /// Qbar: approach ends when Q >= this (paper §3.1).

@@ -1,6 +1,7 @@
 #include "policy/cycle_library.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -43,6 +44,11 @@ Eigen::Vector3d rotation_vector(const Eigen::Quaterniond& q) {
 
 }  // namespace
 
+bool operator==(const CycleRecord& a, const CycleRecord& b) {
+  return a.poses == b.poses && a.q == b.q && a.q_end == b.q_end && a.position == b.position &&
+         a.rotation == b.rotation && a.shift == b.shift && a.dropped == b.dropped;
+}
+
 CycleLibraryParams load_cycle_library_params(const TaskConfig& task) {
   const JsonReader l = JsonReader(task.document, task.source_file).at("library");
   CycleLibraryParams p;
@@ -52,7 +58,9 @@ CycleLibraryParams load_cycle_library_params(const TaskConfig& task) {
   p.drop_cost = l.at("drop_cost").number_in(0, 1e6);
   p.position_slack = l.at("position_slack").number_in(0, 1);
   p.position_cost = l.at("position_cost").number_in(0, 1e6);
-  p.lookahead = static_cast<int>(l.at("lookahead").integer_in(0, 1024));
+  p.depth = static_cast<int>(l.at("depth").integer_in(1, 16));
+  p.beam = static_cast<int>(l.at("beam").integer_in(1, 1024));
+  p.fallback_margin = l.at("fallback_margin").number_in(-1e6, 10);
   return p;
 }
 
@@ -84,7 +92,8 @@ void CycleLibrary::add(CycleRecord r) {
 // dimensions prune far better than 23). The library's distance ||dq|| + w ||dx|| is at least
 // the points' L2 distance, so the k nearest points bound the k-th distance D, and a radius-D
 // search holds every record within D: ranking those by the library's distance gives exactly
-// the brute-force result.
+// the brute-force result. The index also keeps each record's successors (the k records
+// nearest to where it ended), found when the search first needs them.
 struct CycleLibrary::Index {
   static constexpr int kJointDirections = 8;
   static constexpr int kDim = kJointDirections + 3;
@@ -101,8 +110,14 @@ struct CycleLibrary::Index {
   using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Points>,
                                                    Points, kDim, size_t>;
 
-  Index(const std::vector<CycleRecord>& records, double weight)
-      : position_weight(weight), tree(kDim, points, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {
+  using Neighbours = std::vector<std::pair<double, size_t>>;
+
+  Index(const std::vector<CycleRecord>& records, double weight, int neighbours)
+      : position_weight(weight),
+        k(neighbours),
+        successors(new std::atomic<const Neighbours*>[records.size()]),
+        tree(kDim, points, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {
+    for (size_t i = 0; i < records.size(); ++i) successors[i].store(nullptr);
     mean.setZero();
     for (const CycleRecord& r : records) mean += r.q;
     if (!records.empty()) mean /= static_cast<double>(records.size());
@@ -117,6 +132,11 @@ struct CycleLibrary::Index {
     for (const CycleRecord& r : records) points.p.push_back(point(r.q, r.position));
     tree.buildIndex();
   }
+  Index(const Index&) = delete;
+  Index& operator=(const Index&) = delete;
+  ~Index() {
+    for (size_t i = 0; i < size(); ++i) delete successors[i].load();
+  }
   Point point(const JointVector& q, const Eigen::Vector3d& x) const {
     const Eigen::Matrix<double, kJointDirections, 1> c = directions * (q - mean);
     Point p;
@@ -127,6 +147,10 @@ struct CycleLibrary::Index {
   size_t size() const { return points.p.size(); }
 
   double position_weight;
+  int k;
+  // Each record's successors once found (null before): written by whichever thread finds them
+  // first, and the same list whoever does.
+  std::unique_ptr<std::atomic<const Neighbours*>[]> successors;
   JointVector mean;
   Eigen::Matrix<double, kJointDirections, kNumJoints> directions;
   Points points;
@@ -163,30 +187,48 @@ CycleLibrary& CycleLibrary::operator=(CycleLibrary&& other) noexcept {
 std::shared_ptr<const CycleLibrary::Index> CycleLibrary::index() const {
   const std::lock_guard<std::mutex> lock(index_mutex_);
   if (!index_ || index_->size() != records_.size() ||
-      index_->position_weight != params_.position_weight)
-    index_ = std::make_shared<const Index>(records_, params_.position_weight);
+      index_->position_weight != params_.position_weight || index_->k != params_.k)
+    index_ = std::make_shared<const Index>(records_, params_.position_weight, params_.k);
   return index_;
 }
 
 std::vector<std::pair<double, size_t>> CycleLibrary::nearest(const JointVector& q,
+                                                             const Eigen::Vector3d& x) const {
+  return nearest(*index(), q, x);
+}
+
+const std::vector<std::pair<double, size_t>>& CycleLibrary::successors(const Index& index,
+                                                                       size_t i) const {
+  std::atomic<const Index::Neighbours*>& slot = index.successors[i];
+  if (const Index::Neighbours* known = slot.load(std::memory_order_acquire)) return *known;
+  const CycleRecord& r = records_[i];
+  auto found =
+      std::make_unique<const Index::Neighbours>(nearest(index, r.q_end, r.position + r.shift));
+  const Index::Neighbours* expected = nullptr;
+  if (slot.compare_exchange_strong(expected, found.get(), std::memory_order_acq_rel))
+    return *found.release();
+  return *expected;
+}
+
+std::vector<std::pair<double, size_t>> CycleLibrary::nearest(const Index& tree,
+                                                             const JointVector& q,
                                                              const Eigen::Vector3d& x) const {
   const size_t k = std::min<size_t>(static_cast<size_t>(params_.k), records_.size());
   const auto distance = [&](size_t i) {
     const CycleRecord& r = records_[i];
     return (r.q - q).norm() + params_.position_weight * (r.position - x).norm();
   };
-  const std::shared_ptr<const Index> tree = index();
-  const Index::Point query = tree->point(q, x);
+  const Index::Point query = tree.point(q, x);
   std::vector<size_t> first(k);
   std::vector<double> first_l2(k);
-  tree->tree.knnSearch(query.data(), k, first.data(), first_l2.data());
+  tree.tree.knnSearch(query.data(), k, first.data(), first_l2.data());
   double bound = 0;
   for (size_t i : first) bound = std::max(bound, distance(i));
   // A hair wider than D, for the rounding of the two distances.
   const double radius = bound * (1 + 1e-9) + 1e-12;
   std::vector<std::pair<size_t, double>> within;
-  tree->tree.radiusSearch(query.data(), radius * radius, within,
-                          nanoflann::SearchParams(32, 0, false));
+  tree.tree.radiusSearch(query.data(), radius * radius, within,
+                         nanoflann::SearchParams(32, 0, false));
   std::vector<std::pair<double, size_t>> near;
   near.reserve(within.size());
   for (const auto& [i, l2] : within) near.emplace_back(distance(i), i);
@@ -220,43 +262,67 @@ std::optional<size_t> CycleLibrary::choose(const JointVector& q, const ObjectSta
                                            const Goal& goal) const {
   if (records_.empty()) return std::nullopt;
   const CycleLibraryParams& p = params_;
+  const std::shared_ptr<const Index> tree = index();
   const auto risk = [&p](const CycleRecord& r, double distance) {
     return (r.dropped ? p.drop_cost : 0.0) + p.distance_cost * distance;
   };
-  struct Candidate {
-    size_t index;
+  // A sequence of recorded cycles: its first cycle (`root`, an index into `roots`), its last
+  // record, the risk summed along it and where it is predicted to leave the object.
+  struct Node {
+    size_t root;
+    size_t record;
     double risk;
     double cost;
     Eigen::Quaterniond orientation;
     Eigen::Vector3d position;
   };
-  std::vector<Candidate> candidates;
-  for (const auto& [distance, i] : nearest(q, s.position)) {
+  const auto extend = [&](size_t root, size_t i, double distance, double risk_before,
+                          const Eigen::Quaterniond& orientation, const Eigen::Vector3d& position) {
     const CycleRecord& r = records_[i];
-    Candidate c{i, risk(r, distance), 0, (rotations_[i] * s.orientation).normalized(),
-                s.position + r.shift};
-    c.cost = c.risk + outcome_cost(c.orientation, c.position, goal);
-    candidates.push_back(c);
+    Node n{root,
+           i,
+           risk_before + risk(r, distance),
+           0,
+           (rotations_[i] * orientation).normalized(),
+           position + r.shift};
+    n.cost = n.risk + outcome_cost(n.orientation, n.position, goal);
+    return n;
+  };
+  std::vector<size_t> roots;
+  // The best cost of any sequence that starts with each root: turning the ball away from its
+  // goal may be the way to a grasp that turns it the right way.
+  std::vector<double> best;
+  std::vector<Node> level;
+  for (const auto& [distance, i] : nearest(*tree, q, s.position)) {
+    level.push_back(extend(roots.size(), i, distance, 0, s.orientation, s.position));
+    roots.push_back(i);
+    best.push_back(level.back().cost);
   }
-  // The best few also count what the best recorded cycle after them reaches: turning the ball
-  // away from its goal may be the way to a grasp that turns it the right way.
-  std::stable_sort(candidates.begin(), candidates.end(),
-                   [](const Candidate& a, const Candidate& b) { return a.cost < b.cost; });
-  const size_t expand = std::min<size_t>(static_cast<size_t>(p.lookahead), candidates.size());
-  for (size_t n = 0; n < expand; ++n) {
-    Candidate& c = candidates[n];
-    for (const auto& [distance, i] : nearest(records_[c.index].q_end, c.position)) {
-      const CycleRecord& r = records_[i];
-      const double cost =
-          c.risk + risk(r, distance) +
-          outcome_cost((rotations_[i] * c.orientation).normalized(), c.position + r.shift, goal);
-      c.cost = std::min(c.cost, cost);
+  for (int d = 1; d < p.depth; ++d) {
+    // The lowest-cost sequences that still hold the ball go one recorded cycle further.
+    std::stable_sort(level.begin(), level.end(),
+                     [](const Node& a, const Node& b) { return a.cost < b.cost; });
+    std::vector<Node> next;
+    int expanded = 0;
+    for (const Node& n : level) {
+      if (expanded == p.beam) break;
+      if (records_[n.record].dropped) continue;
+      ++expanded;
+      for (const auto& [distance, i] : successors(*tree, n.record)) {
+        next.push_back(extend(n.root, i, distance, n.risk, n.orientation, n.position));
+        best[n.root] = std::min(best[n.root], next.back().cost);
+      }
     }
+    level = std::move(next);
   }
-  const auto best =
-      std::min_element(candidates.begin(), candidates.end(),
-                       [](const Candidate& a, const Candidate& b) { return a.cost < b.cost; });
-  return best->index;
+  const size_t pick =
+      static_cast<size_t>(std::min_element(best.begin(), best.end()) - best.begin());
+  // No recorded sequence is predicted to bring the object nearer its goal than it is: the
+  // hand is where the library knows nothing better (it would repeat cycles that did nothing),
+  // and the caller's other policy runs instead.
+  if (best[pick] > outcome_cost(s.orientation, s.position, goal) - p.fallback_margin)
+    return std::nullopt;
+  return roots[pick];
 }
 
 std::optional<size_t> CycleLibrary::choose(const Simulation& sim, const Goal& goal) const {

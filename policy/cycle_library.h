@@ -43,11 +43,14 @@ struct CycleRecord {
   GaitPoses poses;
 };
 
+/// Every number of two records equal (exact, as a saved record reads back).
+bool operator==(const CycleRecord& a, const CycleRecord& b);
+
 /// How the library scores recorded cycles for the current state ("library" section of a task
 /// file; read at query time, not hashed with the policy).
 struct CycleLibraryParams {
-  /// Recorded cycles (nearest by start state) considered as the next cycle, and as the one
-  /// after it.
+  /// Recorded cycles (nearest by start state) considered as the next cycle, and as each one
+  /// after it in the search.
   int k = 32;
   /// Start-state distance: ||dq|| (rad) + position_weight ||dx|| (m).
   double position_weight = 100;
@@ -59,8 +62,14 @@ struct CycleLibraryParams {
   /// Position error allowed before it costs, and its cost per metre beyond.
   double position_slack = 0.007;
   double position_cost = 100;
-  /// The best first cycles whose follow-ups are looked at (0: one cycle ahead only).
-  int lookahead = 8;
+  /// Cycles searched ahead (1: the next cycle only). Beyond the first, a recorded cycle is
+  /// followed by the k records nearest to where it ended (its successors in the library).
+  int depth = 2;
+  /// Search nodes, the lowest-cost first, whose successors are scored at each depth.
+  int beam = 8;
+  /// The predicted progress (cost now minus the best sequence's) below which choose() gives
+  /// no record, so that the policy's k-NN action runs instead (-1e6: never).
+  double fallback_margin = -1e6;
 };
 
 /// How `train --library` grows a library ("library" section).
@@ -95,8 +104,9 @@ class CycleLibrary {
   CycleLibrary& operator=(CycleLibrary&& other) noexcept;
   /// Adds one record.
   void add(CycleRecord r);
-  /// The record whose predicted outcome is best from joint angles `q` and object state `s`
-  /// for `goal`, or none when the library is empty.
+  /// The first record of the best sequence of up to `depth` recorded cycles from joint angles
+  /// `q` and object state `s` for `goal` (a beam search over recorded outcomes), or none when
+  /// the library is empty or no sequence is predicted to make fallback_margin of progress.
   std::optional<size_t> choose(const JointVector& q, const ObjectState& s, const Goal& goal) const;
   /// choose() from the simulation's current state.
   std::optional<size_t> choose(const Simulation& sim, const Goal& goal) const;
@@ -118,6 +128,11 @@ class CycleLibrary {
   struct Index;
   /// The k-d tree over the records' starts, built on first use after records were added.
   std::shared_ptr<const Index> index() const;
+  /// nearest() through a given index.
+  std::vector<std::pair<double, size_t>> nearest(const Index& index, const JointVector& q,
+                                                 const Eigen::Vector3d& x) const;
+  /// The k records nearest to where record i ended, computed once per index.
+  const std::vector<std::pair<double, size_t>>& successors(const Index& index, size_t i) const;
   /// Predicted cost of ending at orientation `o` and position `x`: the task error and the
   /// position beyond its slack.
   double outcome_cost(const Eigen::Quaterniond& o, const Eigen::Vector3d& x,

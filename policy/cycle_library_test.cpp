@@ -34,7 +34,7 @@ CycleRecord record_at(const JointVector& q, const Eigen::Vector3d& rotation, dou
 CycleLibraryParams one_step(int k) {
   CycleLibraryParams p;
   p.k = k;
-  p.lookahead = 0;
+  p.depth = 1;
   return p;
 }
 
@@ -86,17 +86,65 @@ TEST(CycleLibrary, LookaheadFindsTheTwoCyclePath) {
   away.q_end = other;
   const CycleRecord partial = record_at(JointVector::Zero(), about_z(0.2), 2);
   const CycleRecord big = record_at(other, about_z(0.6), 3);
-  for (int lookahead : {0, 2}) {
+  for (int depth : {1, 2}) {
     CycleLibraryParams p = one_step(2);
-    p.lookahead = lookahead;
+    p.depth = depth;
     CycleLibrary library(p);
     library.add(away);
     library.add(partial);
     library.add(big);
     EXPECT_EQ(library.choose(JointVector::Zero(), ObjectState{}, rotation_goal(0.5)),
-              lookahead == 0 ? 1u : 0u)
-        << "lookahead " << lookahead;
+              depth == 1 ? 1u : 0u)
+        << "depth " << depth;
   }
+}
+
+// Two turns away lead to the grasp that turns the ball all the way: only a search three cycles
+// deep finds it, and only when its beam is wide enough to keep the sequence that first turns
+// away.
+TEST(CycleLibrary, ADeeperSearchFindsTheThreeCyclePath) {
+  JointVector a = JointVector::Zero(), b = JointVector::Zero();
+  a[5] = 1.0;
+  b[6] = 1.0;
+  CycleRecord away = record_at(JointVector::Zero(), about_z(-0.1), 1);
+  away.q_end = a;
+  CycleRecord further = record_at(a, about_z(-0.1), 2);
+  further.q_end = b;
+  const CycleRecord partial = record_at(JointVector::Zero(), about_z(0.2), 3);
+  const CycleRecord big = record_at(b, about_z(0.7), 4);
+  struct Case {
+    int depth, beam;
+    size_t chosen;
+  };
+  for (const Case c : {Case{2, 8, 2}, Case{3, 8, 0}, Case{3, 1, 2}}) {
+    CycleLibraryParams p = one_step(2);
+    p.depth = c.depth;
+    p.beam = c.beam;
+    CycleLibrary library(p);
+    for (const CycleRecord& r : {away, further, partial, big}) library.add(r);
+    EXPECT_EQ(library.choose(JointVector::Zero(), ObjectState{}, rotation_goal(0.5)), c.chosen)
+        << "depth " << c.depth << " beam " << c.beam;
+  }
+}
+
+// Where every recorded cycle nearby is predicted to leave the ball farther from its goal, the
+// library gives no choice (the policy's k-NN runs), unless told never to.
+TEST(CycleLibrary, NoChoiceWhenNoRecordIsPredictedToMakeProgress) {
+  CycleLibraryParams p = one_step(4);
+  p.fallback_margin = 0;
+  CycleLibrary library(p);
+  library.add(record_at(JointVector::Zero(), about_z(-0.2), 1));
+  library.add(record_at(JointVector::Zero(), Eigen::Vector3d(0.3, 0, 0), 2));
+  EXPECT_FALSE(library.choose(JointVector::Zero(), ObjectState{}, rotation_goal(0.5)));
+  // A record that helps, but by less than the margin asked, is no choice either.
+  library.add(record_at(JointVector::Zero(), about_z(0.05), 3));
+  EXPECT_EQ(library.choose(JointVector::Zero(), ObjectState{}, rotation_goal(0.5)), 2u);
+  p.fallback_margin = 0.1;
+  library.set_params(p);
+  EXPECT_FALSE(library.choose(JointVector::Zero(), ObjectState{}, rotation_goal(0.5)));
+  p.fallback_margin = -1e6;
+  library.set_params(p);
+  EXPECT_TRUE(library.choose(JointVector::Zero(), ObjectState{}, rotation_goal(0.5)));
 }
 
 TEST(CycleLibrary, PositionBeyondTheSlackCosts) {
@@ -136,17 +184,8 @@ TEST(CycleLibrary, RecordsRoundTripExactlyAndPosesAreStoredOnce) {
   CycleLibrary back(one_step(4));
   add_cycle_library_json(JsonReader(j, "lib.json", "cycles"), back);
   ASSERT_EQ(back.size(), library.size());
-  for (size_t i = 0; i < library.size(); ++i) {
-    const CycleRecord& a = library.record(i);
-    const CycleRecord& b = back.record(i);
-    EXPECT_EQ(a.q, b.q);
-    EXPECT_EQ(a.q_end, b.q_end);
-    EXPECT_EQ(a.position, b.position);
-    EXPECT_EQ(a.rotation, b.rotation);
-    EXPECT_EQ(a.shift, b.shift);
-    EXPECT_EQ(a.dropped, b.dropped);
-    for (int p = 0; p < 3; ++p) EXPECT_EQ(a.poses.pose[p], b.poses.pose[p]);
-  }
+  for (size_t i = 0; i < library.size(); ++i)
+    EXPECT_TRUE(library.record(i) == back.record(i)) << "record " << i;
   // A number is kept on the micro grid.
   EXPECT_EQ(library.record(0).q[0], std::round(library.record(0).q[0] * 1e6) / 1e6);
 }

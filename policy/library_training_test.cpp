@@ -37,12 +37,6 @@ PolicyFile base_policy(const Assets& assets) {
   return p;
 }
 
-bool same_poses(const GaitPoses& a, const GaitPoses& b) {
-  for (int i = 0; i < 3; ++i)
-    if (a.pose[i] != b.pose[i]) return false;
-  return true;
-}
-
 TEST(LibraryTraining, StagesAddTheirCyclesTheSameForAnyThreadCount) {
   const Assets assets = load_assets(FG_ASSETS_DIR, "ball");
   const PolicyFile base = base_policy(assets);
@@ -66,22 +60,14 @@ TEST(LibraryTraining, StagesAddTheirCyclesTheSameForAnyThreadCount) {
     for (size_t i = before_round; i < policy.library.size(); ++i) {
       bool found = false;
       for (size_t j = 0; j < before_round && !found; ++j)
-        found = same_poses(policy.library.record(i).poses, policy.library.record(j).poses);
+        found = policy.library.record(i).poses == policy.library.record(j).poses;
       EXPECT_TRUE(found) << "record " << i;
     }
     records[threads - 1] = policy.library.records();
   }
   ASSERT_EQ(records[0].size(), records[1].size());
-  for (size_t i = 0; i < records[0].size(); ++i) {
-    const CycleRecord &a = records[0][i], &b = records[1][i];
-    EXPECT_EQ(a.q, b.q);
-    EXPECT_EQ(a.q_end, b.q_end);
-    EXPECT_EQ(a.position, b.position);
-    EXPECT_EQ(a.rotation, b.rotation);
-    EXPECT_EQ(a.shift, b.shift);
-    EXPECT_EQ(a.dropped, b.dropped);
-    EXPECT_TRUE(same_poses(a.poses, b.poses)) << i;
-  }
+  for (size_t i = 0; i < records[0].size(); ++i)
+    EXPECT_TRUE(records[0][i] == records[1][i]) << "record " << i;
 }
 
 // Within one episode (here without a hold at the goal), a cycle starts where the one before it

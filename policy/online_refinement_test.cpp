@@ -41,13 +41,6 @@ struct KnobRefinement {
   RefineParams params;
 };
 
-bool same_poses(const GaitPoses& a, const GaitPoses& b) {
-  for (int i = 0; i < 3; ++i) {
-    if (a.pose[i] != b.pose[i]) return false;
-  }
-  return true;
-}
-
 TEST(OnlineRefinement, NeverPredictedWorseThanThePolicyAction) {
   KnobRefinement f;
   RolloutPool pool(f.assets, 1);
@@ -58,7 +51,7 @@ TEST(OnlineRefinement, NeverPredictedWorseThanThePolicyAction) {
   EXPECT_LE(after, before);
   // Three generations of twelve find something better than replaying the stored action here.
   EXPECT_LT(after, before - 1e-6);
-  EXPECT_FALSE(same_poses(as_is, refined));
+  EXPECT_FALSE(as_is == refined);
 }
 
 TEST(OnlineRefinement, SameAnswerForAnyThreadCountAndNewSeedsPerCycle) {
@@ -67,11 +60,11 @@ TEST(OnlineRefinement, SameAnswerForAnyThreadCountAndNewSeedsPerCycle) {
   ActionSource a = refined_action_source(f.policy, f.setup, f.assets.hand, one, f.params);
   ActionSource b = refined_action_source(f.policy, f.setup, f.assets.hand, two, f.params);
   const GaitPoses a1 = a(f.sim, f.goal), b1 = b(f.sim, f.goal);
-  EXPECT_TRUE(same_poses(a1, b1));
+  EXPECT_TRUE(a1 == b1);
   // The second cycle of a source searches with another seed, so it is a different search.
   const GaitPoses a2 = a(f.sim, f.goal), b2 = b(f.sim, f.goal);
-  EXPECT_TRUE(same_poses(a2, b2));
-  EXPECT_FALSE(same_poses(a1, a2));
+  EXPECT_TRUE(a2 == b2);
+  EXPECT_FALSE(a1 == a2);
 }
 
 // Scoring over jittered starts: copies with zero jitter average to the exact objective at the

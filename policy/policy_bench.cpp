@@ -164,6 +164,31 @@ void BM_ShippedBallLibraryChoice(benchmark::State& state) {
 }
 BENCHMARK(BM_ShippedBallLibraryChoice)->Unit(benchmark::kMicrosecond);
 
+// The same choice from a library that has found no successors yet (the first cycles after a
+// policy loads): every search node's successors are found by a tree search.
+void BM_ShippedBallLibraryChoiceCold(benchmark::State& state) {
+  const Assets assets = load_assets(FG_ASSETS_DIR, "ball");
+  const PolicyFile file = load_policy_file(shipped_policy_path(assets), assets);
+  if (file.library.empty()) {
+    state.SkipWithError("the shipped ball policy has no cycle library");
+    return;
+  }
+  std::mt19937_64 rng(3);
+  for (auto _ : state) {
+    state.PauseTiming();
+    CycleLibrary fresh = file.library;
+    const CycleRecord& r = fresh.record(rng() % fresh.size());
+    fresh.nearest(r.q, r.position);  // builds the k-d tree, outside the timing
+    Goal goal;
+    goal.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(1.05, Eigen::Vector3d::UnitX()));
+    ObjectState object;
+    object.position = r.position;
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(fresh.choose(r.q, object, goal));
+  }
+}
+BENCHMARK(BM_ShippedBallLibraryChoiceCold)->Unit(benchmark::kMillisecond)->Iterations(20);
+
 // One search for the 32 records nearest a start of the shipped ball library (joints moved by
 // 0.05 rad): the k-d tree (arg 1) against a scan of every record (arg 0).
 void BM_ShippedBallLibraryNearest(benchmark::State& state) {

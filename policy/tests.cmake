@@ -15,9 +15,10 @@ if(FINGERGAIT_TESTS)
   fg_add_test(task_sections_test SOURCES task_sections_test.cpp LIBS fg_policy)
   fg_add_test(cycle_library_test SOURCES cycle_library_test.cpp LIBS fg_policy)
   fg_add_test(library_training_test SOURCES library_training_test.cpp LIBS fg_policy)
+  fg_add_test(policy_controller_test SOURCES policy_controller_test.cpp LIBS fg_policy)
   foreach(t pose_basis_test cycle_optimizer_test rollout_test policy_file_test
             online_refinement_test cycle_planner_test aggregation_test soak_test
-            task_sections_test library_training_test)
+            task_sections_test library_training_test policy_controller_test)
     target_compile_definitions(${t} PRIVATE FG_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
   endforeach()
 endif()

@@ -164,7 +164,7 @@ nlohmann::json library_run_settings(const TrainOptions& o, const PolicyFile& bas
       {"goals_per_sequence", p.goals_per_sequence},
       {"scoring",
        {c.k, c.position_weight, c.distance_cost, c.drop_cost, c.position_slack, c.position_cost,
-        c.lookahead}},
+        c.depth, c.beam, c.fallback_margin}},
       {"planner", {r.generations, r.lambda, r.sigma, r.seed, r.rollouts_per_second, r.neighbours}}};
 }
 
