@@ -4,6 +4,7 @@
 //   build/policy/policy_bench --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
+#include <optional>
 #include <random>
 
 #include "policy/knn_policy.h"
@@ -128,16 +129,22 @@ void BM_ShippedBallPolicyVisitedQuery(benchmark::State& state) {
 }
 BENCHMARK(BM_ShippedBallPolicyVisitedQuery)->Unit(benchmark::kMicrosecond);
 
+// The shipped ball policy, or none (the benchmark marked skipped) when it has no cycle library.
+std::optional<PolicyFile> shipped_ball_with_library(benchmark::State& state) {
+  const Assets assets = load_assets(FG_ASSETS_DIR, "ball");
+  PolicyFile file = load_policy_file(shipped_policy_path(assets), assets);
+  if (!file.library.empty()) return file;
+  state.SkipWithError("the shipped ball policy has no cycle library");
+  return std::nullopt;
+}
+
 // The shipped ball policy's choice among its recorded cycles (policy/cycle_library.h) from
 // states its records started in (joints moved by 0.05 rad, the ball turned), for goals 60
 // degrees away: what every ball cycle pays when the policy has a library.
 void BM_ShippedBallLibraryChoice(benchmark::State& state) {
-  const Assets assets = load_assets(FG_ASSETS_DIR, "ball");
-  const PolicyFile file = load_policy_file(shipped_policy_path(assets), assets);
-  if (file.library.empty()) {
-    state.SkipWithError("the shipped ball policy has no cycle library");
-    return;
-  }
+  const std::optional<PolicyFile> shipped = shipped_ball_with_library(state);
+  if (!shipped) return;
+  const PolicyFile& file = *shipped;
   std::mt19937_64 rng(3);
   struct Query {
     JointVector q;
@@ -167,12 +174,9 @@ BENCHMARK(BM_ShippedBallLibraryChoice)->Unit(benchmark::kMicrosecond);
 // The same choice from a library that has found no successors yet (the first cycles after a
 // policy loads): every search node's successors are found by a tree search.
 void BM_ShippedBallLibraryChoiceCold(benchmark::State& state) {
-  const Assets assets = load_assets(FG_ASSETS_DIR, "ball");
-  const PolicyFile file = load_policy_file(shipped_policy_path(assets), assets);
-  if (file.library.empty()) {
-    state.SkipWithError("the shipped ball policy has no cycle library");
-    return;
-  }
+  const std::optional<PolicyFile> shipped = shipped_ball_with_library(state);
+  if (!shipped) return;
+  const PolicyFile& file = *shipped;
   std::mt19937_64 rng(3);
   for (auto _ : state) {
     state.PauseTiming();
@@ -192,12 +196,9 @@ BENCHMARK(BM_ShippedBallLibraryChoiceCold)->Unit(benchmark::kMillisecond)->Itera
 // One search for the 32 records nearest a start of the shipped ball library (joints moved by
 // 0.05 rad): the k-d tree (arg 1) against a scan of every record (arg 0).
 void BM_ShippedBallLibraryNearest(benchmark::State& state) {
-  const Assets assets = load_assets(FG_ASSETS_DIR, "ball");
-  const PolicyFile file = load_policy_file(shipped_policy_path(assets), assets);
-  if (file.library.empty()) {
-    state.SkipWithError("the shipped ball policy has no cycle library");
-    return;
-  }
+  const std::optional<PolicyFile> shipped = shipped_ball_with_library(state);
+  if (!shipped) return;
+  const PolicyFile& file = *shipped;
   std::mt19937_64 rng(4);
   std::vector<std::pair<JointVector, Eigen::Vector3d>> queries;
   for (int i = 0; i < 256; ++i) {

@@ -41,8 +41,8 @@ struct RegressOptions {
 enum class FieldKind { kNumber, kCount, kHash };
 
 // Every field an eval summary can report (app/cli/eval_command.cpp builds it); nested objects
-// by dotted path. consecutive_successes and longest_streak need --sequential; the simulated and planner figures
-// need --refine.
+// by dotted path. consecutive_successes and longest_streak need --sequential; the simulated and
+// planner figures need --refine.
 const std::map<std::string, FieldKind>& summary_fields() {
   static const std::map<std::string, FieldKind> fields = {
       {"goals", FieldKind::kCount},
