@@ -71,7 +71,8 @@ class ObjectiveAccumulator {
                        std::optional<double> end_value) const;
 
  private:
-  const ObjectiveParams& w_;
+  // A copy: an accumulator may outlive the parameters it was built from.
+  ObjectiveParams w_;
   double quality_target_;
   JointVector stiffness_;
   double characteristic_length_;
