@@ -43,6 +43,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+# The compressed cycles file beside a policy with a cycle library (policy/cycle_codec.h).
+find_package(ZLIB REQUIRED)
 # k-d tree of the cycle library (policy/cycle_library.cpp); header only, no CMake package.
 find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
 

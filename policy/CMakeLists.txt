@@ -4,6 +4,7 @@ add_library(fg_policy
   aggregation.cpp
   cluster.cpp
   cmaes.cpp
+  cycle_codec.cpp
   cycle_library.cpp
   cycle_optimizer.cpp
   cycle_planner.cpp
@@ -26,7 +27,7 @@ add_library(fg_policy
 )
 target_include_directories(fg_policy PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(fg_policy SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR})
-target_link_libraries(fg_policy PUBLIC fg_engine Eigen3::Eigen Threads::Threads)
+target_link_libraries(fg_policy PUBLIC fg_engine Eigen3::Eigen Threads::Threads PRIVATE ZLIB::ZLIB)
 if(MPI_CXX_FOUND)
   target_link_libraries(fg_policy PRIVATE MPI::MPI_CXX)
   target_compile_definitions(fg_policy PRIVATE FG_HAVE_MPI)

@@ -3,27 +3,19 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <cstring>
 #include <limits>
-#include <map>
-#include <string>
 
 #include <Eigen/Eigenvalues>
 #include <nanoflann.hpp>
 
+#include "engine/json_reader.h"
 #include "engine/task.h"
 
 namespace fg {
 
 namespace {
 
-// The grid records are kept on: fine next to the physics (a micron, a microradian), and a
-// number on it prints in at most 8 digits and reads back as the same double.
-constexpr double kGrid = 1e6;
-constexpr int kRecordNumbers = 2 * kNumJoints + 3 * 3 + 2;
-constexpr int kPoseNumbers = 3 * kNumJoints;
-
-double on_grid(double x) { return std::round(x * kGrid) / kGrid; }
+double on_grid(double x) { return std::round(x * kCycleGrid) / kCycleGrid; }
 
 template <class Vec>
 void put_on_grid(Vec& v) {
@@ -372,77 +364,6 @@ void CycleRecorder::finish(const Episode& episode) {
   else
     abandon();
   was_holding_ = false;
-}
-
-nlohmann::json cycle_library_json(const CycleLibrary& library) {
-  nlohmann::json poses = nlohmann::json::array();
-  nlohmann::json records = nlohmann::json::array();
-  // Libraries grown from their own episodes run the same poses many times: store each once.
-  std::map<std::string, size_t> pose_index;
-  for (const CycleRecord& r : library.records()) {
-    std::string key(sizeof(double) * kPoseNumbers, '\0');
-    for (int p = 0; p < 3; ++p)
-      std::memcpy(key.data() + p * kNumJoints * sizeof(double), r.poses.pose[p].data(),
-                  kNumJoints * sizeof(double));
-    auto [it, added] = pose_index.emplace(key, poses.size());
-    if (added) {
-      nlohmann::json numbers = nlohmann::json::array();
-      for (const JointVector& pose : r.poses.pose)
-        for (int j = 0; j < kNumJoints; ++j) numbers.push_back(pose[j]);
-      poses.push_back(std::move(numbers));
-    }
-    nlohmann::json row = nlohmann::json::array();
-    for (int j = 0; j < kNumJoints; ++j) row.push_back(r.q[j]);
-    for (int j = 0; j < kNumJoints; ++j) row.push_back(r.q_end[j]);
-    for (const Eigen::Vector3d* v : {&r.position, &r.rotation, &r.shift})
-      for (int i = 0; i < 3; ++i) row.push_back((*v)[i]);
-    row.push_back(r.dropped ? 1 : 0);
-    row.push_back(it->second);
-    records.push_back(std::move(row));
-  }
-  return {{"poses", poses}, {"records", records}};
-}
-
-void add_cycle_library_json(const JsonReader& r, CycleLibrary& library) {
-  // Joint angles (rad) and ball positions and shifts (m) within what a hand can reach: the
-  // grid (x 1e6) and the distances stay finite.
-  constexpr double kMaxAngle = 10, kMaxMetres = 1;
-  const JsonReader poses = r.at("poses");
-  std::vector<GaitPoses> table(poses.array_size());
-  for (size_t i = 0; i < table.size(); ++i) {
-    const JsonReader row = poses.at(i);
-    row.expect_array_size(kPoseNumbers);
-    for (int p = 0; p < 3; ++p)
-      for (int j = 0; j < kNumJoints; ++j)
-        table[i].pose[p][j] = row.at(p * kNumJoints + j).number_in(-kMaxAngle, kMaxAngle);
-  }
-  const JsonReader records = r.at("records");
-  // Every record is read before any is added: a bad file leaves the library as it was.
-  std::vector<CycleRecord> read(records.array_size());
-  for (size_t n = 0; n < read.size(); ++n) {
-    const JsonReader row = records.at(n);
-    row.expect_array_size(kRecordNumbers);
-    CycleRecord& c = read[n];
-    for (int j = 0; j < kNumJoints; ++j) c.q[j] = row.at(j).number_in(-kMaxAngle, kMaxAngle);
-    for (int j = 0; j < kNumJoints; ++j)
-      c.q_end[j] = row.at(kNumJoints + j).number_in(-kMaxAngle, kMaxAngle);
-    const int v = 2 * kNumJoints;
-    const auto vector_at = [&row](int first, double limit) {
-      return Eigen::Vector3d(row.at(first).number_in(-limit, limit),
-                             row.at(first + 1).number_in(-limit, limit),
-                             row.at(first + 2).number_in(-limit, limit));
-    };
-    c.position = vector_at(v, kMaxMetres);
-    c.rotation = vector_at(v + 3, 4);
-    c.shift = vector_at(v + 6, kMaxMetres);
-    if (c.rotation.norm() > M_PI + 1e-5)
-      row.at(v + 3).fail("expected a rotation vector no longer than pi");
-    c.dropped = row.at(v + 9).integer_in(0, 1) == 1;
-    if (table.empty()) poses.fail("expected the poses the records name");
-    const long pose = row.at(v + 10).integer_in(0, static_cast<long>(table.size()) - 1);
-    c.poses = table[static_cast<size_t>(pose)];
-  }
-  for (CycleRecord& c : read) library.add(std::move(c));
 }
 
 }  // namespace fg

@@ -15,18 +15,20 @@
 #include <vector>
 
 #include <Eigen/Geometry>
-#include <nlohmann/json.hpp>
 
 #include "engine/episode.h"
 #include "engine/gait_controller.h"
-#include "engine/json_reader.h"
 #include "engine/simulation.h"
 #include "engine/task_config.h"
 
 namespace fg {
 
+/// Records keep their numbers on a grid of 1 / kCycleGrid (rad, m): fine next to the physics (a
+/// micron, a microradian), and a saved library reads back exactly.
+constexpr double kCycleGrid = 1e6;
+
 /// One executed cycle: where it started and ended, what it did, the poses it ran. Numbers are
-/// kept on a 1e-6 grid (rad, m) so that a saved library reads back exactly.
+/// kept on the kCycleGrid grid.
 struct CycleRecord {
   /// Joint angles and object position (hand frame, from the start) when the cycle began.
   JointVector q = JointVector::Zero();
@@ -174,13 +176,5 @@ class CycleRecorder {
   Eigen::Quaterniond start_orientation_ = Eigen::Quaterniond::Identity();
   std::vector<CycleRecord> records_;
 };
-
-/// The library's records as {"poses": [[60 numbers]...], "records": [[51 numbers]...]}: each
-/// distinct set of poses once; a record is q, q_end, position, rotation, shift, dropped (0/1)
-/// and the index of its poses.
-nlohmann::json cycle_library_json(const CycleLibrary& library);
-/// Adds the records of cycle_library_json's output to `library`; throws AssetError naming the
-/// field.
-void add_cycle_library_json(const JsonReader& r, CycleLibrary& library);
 
 }  // namespace fg

@@ -1,6 +1,6 @@
-// The cycle library (policy/cycle_library.cpp): the record codec round-trips exactly, the
-// choice is the recorded outcome nearest the goal (looking one cycle further when asked), a
-// drop costs, and an episode's records chain end to start.
+// The cycle library (policy/cycle_library.cpp): the choice is the recorded outcome nearest the
+// goal (looking further ahead when asked), a drop costs, and an episode's records chain end to
+// start.
 #include "policy/cycle_library.h"
 
 #include <gtest/gtest.h>
@@ -8,7 +8,6 @@
 #include <cmath>
 #include <random>
 
-#include "engine/asset_error.h"
 #include "engine/task.h"
 
 namespace fg {
@@ -161,35 +160,6 @@ TEST(CycleLibrary, PositionBeyondTheSlackCosts) {
   EXPECT_EQ(library.choose(JointVector::Zero(), ObjectState{}, rotation_goal(0.6)), 1u);
 }
 
-TEST(CycleLibrary, RecordsRoundTripExactlyAndPosesAreStoredOnce) {
-  std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> u(-1, 1);
-  CycleLibrary library(one_step(4));
-  GaitPoses shared;
-  for (JointVector& p : shared.pose)
-    for (int j = 0; j < kNumJoints; ++j) p[j] = u(rng);
-  for (int n = 0; n < 5; ++n) {
-    CycleRecord r;
-    for (int j = 0; j < kNumJoints; ++j) r.q[j] = u(rng), r.q_end[j] = u(rng);
-    r.position = Eigen::Vector3d(u(rng), u(rng), u(rng)) * 0.01;
-    r.rotation = Eigen::Vector3d(u(rng), u(rng), u(rng));
-    r.shift = Eigen::Vector3d(u(rng), u(rng), u(rng)) * 0.01;
-    r.dropped = n == 3;
-    r.poses = shared;
-    if (n == 4) r.poses.pose[1][7] += 0.5;
-    library.add(r);
-  }
-  const nlohmann::json j = nlohmann::json::parse(cycle_library_json(library).dump());
-  EXPECT_EQ(j["poses"].size(), 2u);
-  CycleLibrary back(one_step(4));
-  add_cycle_library_json(JsonReader(j, "lib.json", "cycles"), back);
-  ASSERT_EQ(back.size(), library.size());
-  for (size_t i = 0; i < library.size(); ++i)
-    EXPECT_TRUE(library.record(i) == back.record(i)) << "record " << i;
-  // A number is kept on the micro grid.
-  EXPECT_EQ(library.record(0).q[0], std::round(library.record(0).q[0] * 1e6) / 1e6);
-}
-
 // The k-d tree's neighbours are the scan's, in the same order, with duplicated starts (ties)
 // and starts that differ only in the ball's position.
 TEST(CycleLibrary, TreeNeighboursAreExactlyTheScans) {
@@ -214,41 +184,6 @@ TEST(CycleLibrary, TreeNeighboursAreExactlyTheScans) {
   late.q.setConstant(0.123);
   library.add(late);
   EXPECT_EQ(library.nearest(late.q, late.position).front().second, library.size() - 1);
-}
-
-TEST(CycleLibrary, BadRecordsAreNamed) {
-  CycleLibrary library;
-  library.add(record_at(JointVector::Zero(), about_z(0.3), 1));
-  nlohmann::json j = cycle_library_json(library);
-  const auto error = [](const nlohmann::json& doc) {
-    CycleLibrary l;
-    try {
-      add_cycle_library_json(JsonReader(doc, "p.json", "cycles"), l);
-    } catch (const AssetError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
-  nlohmann::json bad_pose = j;
-  bad_pose["records"][0][2 * kNumJoints + 10] = 5;
-  EXPECT_NE(error(bad_pose).find("cycles.records[0][50]"), std::string::npos) << error(bad_pose);
-  nlohmann::json long_rotation = j;
-  long_rotation["records"][0][2 * kNumJoints + 3] = 4.0;
-  EXPECT_NE(error(long_rotation).find("no longer than pi"), std::string::npos);
-  nlohmann::json short_row = j;
-  short_row["records"][0].erase(0);
-  EXPECT_NE(error(short_row).find("cycles.records[0]"), std::string::npos);
-  nlohmann::json far = j;
-  far["records"][0][2 * kNumJoints] = 1e303;  // a position the micro grid would make infinite
-  EXPECT_NE(error(far).find("cycles.records[0][40]"), std::string::npos) << error(far);
-  // A bad second record leaves the library without the good first one.
-  nlohmann::json second_bad = j;
-  second_bad["records"].push_back(j["records"][0]);
-  second_bad["records"][1][2 * kNumJoints + 9] = 2;
-  CycleLibrary target;
-  EXPECT_THROW(add_cycle_library_json(JsonReader(second_bad, "p.json", "cycles"), target),
-               AssetError);
-  EXPECT_TRUE(target.empty());
 }
 
 }  // namespace

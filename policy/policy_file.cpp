@@ -1,14 +1,19 @@
 #include "policy/policy_file.h"
 
+#include <zlib.h>
+
 #include <array>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <limits>
+#include <optional>
 #include <sstream>
 
 #include "engine/asset_error.h"
 #include "engine/file_util.h"
 #include "engine/json_reader.h"
+#include "policy/cycle_codec.h"
 
 namespace fg {
 
@@ -46,12 +51,47 @@ void hash_bytes(uint64_t& h, const std::string& bytes) {
   h *= 1099511628211ull;
 }
 
-std::string read_bytes(const std::filesystem::path& f) {
+std::string read_bytes(const std::filesystem::path& f, const std::string& why = "") {
   std::ifstream in(f, std::ios::binary);
-  if (!in) throw AssetError(f.string(), "", "cannot open file");
+  if (!in) throw AssetError(f.string(), "", "cannot open file" + why);
   std::ostringstream os;
   os << in.rdbuf();
   return os.str();
+}
+
+uint32_t checksum(const std::string& bytes) {
+  return static_cast<uint32_t>(
+      crc32_z(crc32_z(0, nullptr, 0), reinterpret_cast<const Bytef*>(bytes.data()), bytes.size()));
+}
+
+// The "cycles" section names the cycles file beside the policy, with its size, checksum and
+// record count, so that a cycles file of another policy (one of the pair copied or checked out
+// alone) is refused rather than read.
+void load_cycles(const JsonReader& c, const std::string& policy_path, CycleLibrary& library) {
+  if (!c.raw().is_object() || !c.has("file"))
+    c.fail(
+        "expected {\"file\", \"bytes\", \"crc32\", \"records\"} naming the policy's cycles "
+        "file (records written inline are an older format: retrain with `fingergait train "
+        "--library`)");
+  const std::string name = c.at("file").string();
+  if (name.empty() || name == "." || name == ".." || name.find('/') != std::string::npos)
+    c.at("file").fail("expected the name of a file in the policy's folder, got \"" + name + "\"");
+  const std::filesystem::path file = std::filesystem::path(policy_path).parent_path() / name;
+  const std::string bytes = read_bytes(file, " (named by " + policy_path + " cycles.file)");
+  const auto written_with_another = [&](const char* what) {
+    return "the cycles file " + file.string() + " has another " + what +
+           ": it was written with another policy file";
+  };
+  if (static_cast<long>(bytes.size()) !=
+      c.at("bytes").integer_in(0, std::numeric_limits<long>::max()))
+    c.at("bytes").fail(written_with_another("size"));
+  if (checksum(bytes) != c.at("crc32").integer_in(0, 0xffffffffL))
+    c.at("crc32").fail(written_with_another("checksum"));
+  std::vector<CycleRecord> records = decode_cycle_records(bytes, file.string());
+  if (static_cast<long>(records.size()) !=
+      c.at("records").integer_in(1, std::numeric_limits<long>::max()))
+    c.at("records").fail(written_with_another("number of records"));
+  for (CycleRecord& r : records) library.add(std::move(r));
 }
 
 }  // namespace
@@ -113,8 +153,33 @@ void save_policy_file(const std::string& path, const PolicyFile& p) {
       {"training", p.training},
       {"states", states},
   };
-  if (!p.library.empty()) doc["cycles"] = cycle_library_json(p.library);
-  write_file_atomically(path, doc.dump() + "\n");
+  // Both files are complete before either is put in place.
+  std::optional<AtomicFileWriter> cycles;
+  if (!p.library.empty()) {
+    const std::string bytes = encode_cycle_records(p.library.records());
+    const std::string cycles_path = cycles_file_path(path);
+    doc["cycles"] = {{"file", std::filesystem::path(cycles_path).filename().string()},
+                     {"bytes", bytes.size()},
+                     {"crc32", checksum(bytes)},
+                     {"records", p.library.size()}};
+    cycles.emplace(cycles_path);
+    cycles->append(bytes);
+  }
+  AtomicFileWriter json(path);
+  json.append(doc.dump() + "\n");
+  if (cycles) cycles->commit();
+  json.commit();
+}
+
+std::string cycles_file_path(const std::string& policy_path) {
+  std::filesystem::path p(policy_path);
+  if (p.extension() == ".json") return p.replace_extension(".cycles").string();
+  return policy_path + ".cycles";
+}
+
+void remove_policy_file(const std::string& path) {
+  std::filesystem::remove(path);
+  std::filesystem::remove(cycles_file_path(path));
 }
 
 PolicyFile load_policy_file(const std::string& path, const Assets& assets) {
@@ -172,7 +237,7 @@ PolicyFile load_policy_file(const std::string& path, const Assets& assets) {
       root.at("cycles").fail("recorded cycles need a \"library\" section in " +
                              assets.task->config().source_file);
     p.library.set_params(load_cycle_library_params(assets.task->config()));
-    add_cycle_library_json(root.at("cycles"), p.library);
+    load_cycles(root.at("cycles"), path, p.library);
   }
   return p;
 }

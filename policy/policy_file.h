@@ -1,7 +1,9 @@
 #pragma once
 // Policy files (`assets/policies/<task>.json`): format version, task name, a hash of the
 // assets the policy was trained with, the pose basis, and the states with their values and
-// actions. Loading validates everything; writing is atomic.
+// actions; a cycle library's records go to a binary cycles file beside it (`<task>.cycles`),
+// which the policy file names with its size and checksum. Loading validates everything;
+// writing is atomic.
 
 #include <cstdint>
 #include <string>
@@ -32,8 +34,16 @@ struct PolicyFile {
 /// policy is only valid for the exact assets it was trained with.
 uint64_t asset_hash(const Assets& assets);
 
-/// Writes the file atomically; throws std::runtime_error naming the path.
+/// Writes the file atomically, and a policy with recorded cycles also its cycles file
+/// (cycles_file_path); throws std::runtime_error naming the path.
 void save_policy_file(const std::string& path, const PolicyFile& p);
+
+/// The cycles file written beside a policy file: `<name>.cycles` for `<name>.json`, else
+/// `<path>.cycles` (policy/cycle_codec.h).
+std::string cycles_file_path(const std::string& policy_path);
+
+/// Removes a policy file and its cycles file, where they exist.
+void remove_policy_file(const std::string& path);
 
 /// Reads and validates a policy for `assets`: format, task, asset hash, sizes, finite numbers;
 /// a policy with recorded cycles needs the task file's "library" section.

@@ -146,6 +146,78 @@ TEST_F(PolicyFileTest, RecordedCyclesRoundTripAndTakeTheirScoringFromTheTask) {
   const CycleLibraryParams task = load_cycle_library_params(assets.task->config());
   EXPECT_EQ(back.library.params().k, task.k);
   EXPECT_EQ(back.library.params().distance_cost, task.distance_cost);
+  // The records are in the cycles file beside the policy, which names it.
+  EXPECT_TRUE(fs::exists(path("lib.cycles")));
+  EXPECT_EQ(nlohmann::json::parse(read(path("lib.json")))["cycles"]["file"], "lib.cycles");
+  // A policy file moved with its cycles file still loads.
+  fs::create_directories(dir / "moved");
+  fs::rename(path("lib.json"), path("moved/lib.json"));
+  fs::rename(path("lib.cycles"), path("moved/lib.cycles"));
+  EXPECT_EQ(load_policy_file(path("moved/lib.json"), assets).library.size(), 2u);
+  remove_policy_file(path("moved/lib.json"));
+  EXPECT_FALSE(fs::exists(path("moved/lib.json")) || fs::exists(path("moved/lib.cycles")));
+}
+
+TEST_F(PolicyFileTest, TheCyclesFileIsNamedBesideAnyPolicyName) {
+  EXPECT_EQ(cycles_file_path("/a/ball.json"), "/a/ball.cycles");
+  EXPECT_EQ(cycles_file_path("/a/ball.json.checkpoint.json"), "/a/ball.json.checkpoint.cycles");
+  EXPECT_EQ(cycles_file_path("/a/ball"), "/a/ball.cycles");
+  EXPECT_EQ(cycles_file_path("/a/ball.policy"), "/a/ball.policy.cycles");
+}
+
+// A cycles file missing, of another policy, or named outside the policy's folder is refused
+// with a line naming the file and the field.
+TEST_F(PolicyFileTest, AMissingOrMismatchedCyclesFileIsRefused) {
+  file.library.add(test_record(0.25));
+  save_policy_file(path("a.json"), file);
+  file.library.add(test_record(0.5));
+  save_policy_file(path("b.json"), file);
+  const nlohmann::json a = nlohmann::json::parse(read(path("a.json")));
+
+  fs::copy_file(path("b.cycles"), path("a.cycles"), fs::copy_options::overwrite_existing);
+  EXPECT_NE(load_error(path("a.json")).find("cycles.bytes: the cycles file"), std::string::npos)
+      << load_error(path("a.json"));
+  nlohmann::json same_size = a;
+  same_size["cycles"]["bytes"] = fs::file_size(path("b.cycles"));
+  write(path("a.json"), same_size.dump());
+  EXPECT_NE(load_error(path("a.json")).find("cycles.crc32"), std::string::npos)
+      << load_error(path("a.json"));
+
+  fs::remove(path("a.cycles"));
+  write(path("a.json"), a.dump());
+  EXPECT_NE(load_error(path("a.json")).find(path("a.cycles") + ": cannot open file (named by"),
+            std::string::npos)
+      << load_error(path("a.json"));
+
+  nlohmann::json outside = a;
+  outside["cycles"]["file"] = "../b.cycles";
+  write(path("a.json"), outside.dump());
+  EXPECT_NE(load_error(path("a.json")).find("cycles.file: expected the name of a file"),
+            std::string::npos)
+      << load_error(path("a.json"));
+
+  // Records written inline (an older format).
+  nlohmann::json inline_records = a;
+  inline_records["cycles"] = {{"poses", nlohmann::json::array()},
+                              {"records", nlohmann::json::array()}};
+  write(path("a.json"), inline_records.dump());
+  EXPECT_NE(load_error(path("a.json")).find("older format"), std::string::npos)
+      << load_error(path("a.json"));
+}
+
+// A cycles file that cannot be written leaves neither file behind, nor a changed policy.
+TEST_F(PolicyFileTest, AFailedWriteLeavesThePairAsItWas) {
+  file.library.add(test_record(0.25));
+  save_policy_file(path("p.json"), file);
+  const std::string before = read(path("p.json"));
+  fs::remove(path("p.cycles"));
+  fs::create_directory(path("p.cycles"));  // a folder where the cycles file would go
+  file.library.add(test_record(0.5));
+  EXPECT_THROW(save_policy_file(path("p.json"), file), std::runtime_error);
+  EXPECT_EQ(read(path("p.json")), before);
+  EXPECT_TRUE(fs::is_directory(path("p.cycles")));
+  for (const auto& entry : fs::directory_iterator(dir))
+    EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
 }
 
 TEST_F(PolicyFileTest, RecordedCyclesNeedTheTasksLibrarySection) {

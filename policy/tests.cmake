@@ -14,6 +14,7 @@ if(FINGERGAIT_TESTS)
   fg_add_test(soak_test SOURCES soak_test.cpp LIBS fg_policy)
   fg_add_test(task_sections_test SOURCES task_sections_test.cpp LIBS fg_policy)
   fg_add_test(cycle_library_test SOURCES cycle_library_test.cpp LIBS fg_policy)
+  fg_add_test(cycle_codec_test SOURCES cycle_codec_test.cpp LIBS fg_policy)
   fg_add_test(library_training_test SOURCES library_training_test.cpp LIBS fg_policy)
   fg_add_test(policy_controller_test SOURCES policy_controller_test.cpp LIBS fg_policy)
   foreach(t pose_basis_test cycle_optimizer_test rollout_test policy_file_test

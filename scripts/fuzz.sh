@@ -11,7 +11,7 @@ cd "$(dirname "$0")/.."
 
 seconds="${1:-20}"
 shift || true
-all=(hand world poses task policy checkpoint aggregation_checkpoint action goals assets_sim)
+all=(hand world poses task policy cycles checkpoint aggregation_checkpoint action goals assets_sim)
 targets=("${all[@]}")
 [ $# -eq 0 ] || targets=("$@")
 dir="${FINGERGAIT_FUZZ_BUILD_DIR:-build-fuzz}"
@@ -19,7 +19,8 @@ jobs="${FINGERGAIT_JOBS:-$(nproc)}"
 
 # clang's sanitizer and libFuzzer runtimes are in libclang-rt-14-dev (only recommended by clang).
 scripts/install_packages.sh cmake make pkg-config libode-dev libeigen3-dev libcli11-dev \
-  nlohmann-json3-dev libtinyxml2-dev clang libclang-rt-14-dev libfuzzer-14-dev
+  nlohmann-json3-dev libtinyxml2-dev libnanoflann-dev zlib1g-dev clang libclang-rt-14-dev \
+  libfuzzer-14-dev
 
 # -O1 -g without NDEBUG: the project's FG_ASSERT invariants and Eigen's bounds checks stay on.
 cmake -S . -B "$dir" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFINGERGAIT_MPI=OFF \

@@ -12,7 +12,7 @@ case "$mode" in demo|test|build) ;; *) echo "usage: scripts/setup.sh [demo|test|
 packages=(cmake make g++ pkg-config libode-dev libeigen3-dev libcli11-dev nlohmann-json3-dev
           libgtest-dev libbenchmark-dev libglfw3-dev libimgui-dev libstb-dev libepoxy-dev
           xvfb xauth libgl1-mesa-dri ffmpeg libtinyxml2-dev python3-matplotlib
-          libopenmpi-dev openmpi-bin libnanoflann-dev)
+          libopenmpi-dev openmpi-bin libnanoflann-dev zlib1g-dev)
 scripts/install_packages.sh "${packages[@]}"
 
 build_dir="${FINGERGAIT_BUILD_DIR:-build}"

@@ -4,7 +4,7 @@
 # and resumable: run the script again after a stop and it continues from the last finished
 # step's output and the running step's checkpoint. About 80 min on 2 cores.
 #
-#   scripts/train_ball.sh [WORK_DIR] [THREADS]     # then: cp WORK_DIR/ball_library.json assets/policies/ball.json
+#   scripts/train_ball.sh [WORK_DIR] [THREADS]  # then: cp WORK_DIR/ball_library.{json,cycles} assets/policies/
 #
 # FINGERGAIT (the binary, default build/app/fingergait) and ASSETS (an assets folder, default
 # the shipped one) may be set in the environment.

@@ -15,7 +15,7 @@ targets=(cycle_optimizer_test online_refinement_test cycle_planner_test aggregat
 filter='^(RolloutPool|CycleOptimizer|OnlineRefinement|CyclePlanner|Aggregation)\.|SnapshotTest\.TwoThreads'
 # g++ brings libtsan2; the rest is what the tests build against (setup.sh installs it all).
 scripts/install_packages.sh cmake make g++ pkg-config libode-dev libeigen3-dev libcli11-dev \
-  nlohmann-json3-dev libtinyxml2-dev libgtest-dev
+  nlohmann-json3-dev libtinyxml2-dev libnanoflann-dev zlib1g-dev libgtest-dev
 cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFINGERGAIT_VIEWER=OFF -DFINGERGAIT_MPI=OFF \
   -DCMAKE_CXX_FLAGS="-fsanitize=thread" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread"
 cmake --build "$dir" -j "$jobs" --target "${targets[@]}"

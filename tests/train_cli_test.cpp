@@ -138,10 +138,22 @@ TEST_F(TrainCli, KilledAndResumedLibraryRunEqualsAnUninterruptedOne) {
   ASSERT_EQ(wait_exit(spawn(resume)), 0);
   const nlohmann::json pa = read_json(a), pb = read_json(b);
   ASSERT_TRUE(pa.contains("cycles"));
-  EXPECT_GT(pa["cycles"]["records"].size(), 5u);
-  EXPECT_EQ(pa["cycles"], pb["cycles"]);
+  EXPECT_GT(pa["cycles"]["records"].get<int>(), 5);
+  // The same records: the cycles files beside the two policies are equal byte for byte.
+  const auto bytes = [](const std::string& file) {
+    std::ifstream in(file, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const auto cycles_file = [](const std::string& policy, const nlohmann::json& doc) {
+    return (fs::path(policy).parent_path() / doc["cycles"]["file"].get<std::string>()).string();
+  };
+  ASSERT_TRUE(fs::exists(cycles_file(a, pa)));
+  EXPECT_NE(cycles_file(a, pa), cycles_file(b, pb));
+  EXPECT_EQ(bytes(cycles_file(a, pa)), bytes(cycles_file(b, pb)));
+  EXPECT_EQ(pa["cycles"]["crc32"], pb["cycles"]["crc32"]);
   EXPECT_EQ(pa["states"], pb["states"]);
   EXPECT_FALSE(fs::exists(b + ".checkpoint.json"));
+  EXPECT_FALSE(fs::exists(b + ".checkpoint.cycles"));
 }
 
 }  // namespace

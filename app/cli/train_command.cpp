@@ -246,7 +246,7 @@ int grow_library(const TrainOptions& o) {
   save_policy_file(o.out, policy);
   std::cout << "wrote " << o.out << ": " << policy.library.size() << " recorded cycles in "
             << stages.size() << " stages, " << seconds << " s; log in " << log << "\n";
-  std::filesystem::remove(checkpoint);
+  remove_policy_file(checkpoint);
   return 0;
 }
 

@@ -1,8 +1,8 @@
 # libFuzzer harnesses (FINGERGAIT_FUZZ=ON, clang): one per file reader and one that loads mutated
 # assets and steps the simulation. `scripts/fuzz.sh` builds the `fuzz` target and runs each
 # binary on a copy of its seed corpus, corpus/<name>/ beside this file.
-set(FG_FUZZ_TARGETS hand world poses task policy checkpoint aggregation_checkpoint action goals
-                    assets_sim)
+set(FG_FUZZ_TARGETS hand world poses task policy cycles checkpoint aggregation_checkpoint action
+                    goals assets_sim)
 add_custom_target(fuzz)
 foreach(name ${FG_FUZZ_TARGETS})
   add_executable(fuzz_${name} ${name}_fuzz.cpp)

@@ -10,6 +10,8 @@ import json
 import pathlib
 import random
 import shutil
+import struct
+import zlib
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 ASSETS = ROOT / "assets"
@@ -38,6 +40,48 @@ def variant(doc, edit):
 
 def policy_state(q, angle=0.0, rotation=(1.0, 0.0, 0.0, 0.0), position=(0.0, 0.0, 0.0)):
     return {"q": list(q), "angle": angle, "rotation": list(rotation), "position": list(position)}
+
+
+def cycles_columns(data):
+    """The header numbers and the int32 columns of a cycles file (policy/cycle_codec.h)."""
+    assert data[:8] == b"fgcycles"
+    version, records, pose_sets, payload = struct.unpack_from("<IIIQ", data, 8)
+    raw = zlib.decompress(data[28:])
+    count = payload // 4
+    numbers = [struct.unpack("<i", bytes(raw[b * count + i] for b in range(4)))[0]
+               for i in range(count)]
+    return version, records, pose_sets, numbers
+
+
+def cycles_file(pose_columns, record_columns, start_columns):
+    """A cycles file from its columns: 60 pose-set columns, 31 per record, 20 of starts."""
+    numbers = [v for c in pose_columns + record_columns + start_columns for v in c]
+    raw = b"".join(struct.pack("<i", v) for v in numbers)
+    planes = b"".join(raw[b::4] for b in range(4))
+    header = b"fgcycles" + struct.pack("<IIIQ", 1, len(record_columns[0]), len(pose_columns[0]),
+                                       len(raw))
+    return header + zlib.compress(planes, 9)
+
+
+def first_cycles(data, keep):
+    """The shipped cycles file cut to its first `keep` records and the pose sets they use."""
+    _, records, pose_sets, numbers = cycles_columns(data)
+    column = lambda k, n: numbers[k * n:(k + 1) * n]
+    poses = [column(c, pose_sets) for c in range(60)]
+    rest = numbers[60 * pose_sets:]
+    per_record = [rest[c * records:(c + 1) * records] for c in range(31)]
+    starts_at = 31 * records
+    fresh = [n for n in range(records) if not per_record[0][n] & 2]
+    starts = [rest[starts_at + j * len(fresh):starts_at + (j + 1) * len(fresh)]
+              for j in range(20)]
+    used = sorted(set(per_record[1][:keep]))
+    renumber = {p: i for i, p in enumerate(used)}
+    kept_poses = [[c[p] for p in used] for c in poses]
+    kept = [c[:keep] for c in per_record]
+    kept[1] = [renumber[p] for p in kept[1]]
+    kept_fresh = [i for i, n in enumerate(fresh) if n < keep]
+    kept_starts = [[c[i] for i in kept_fresh] for c in starts]
+    return cycles_file(kept_poses, kept, kept_starts)
 
 
 def main():
@@ -80,12 +124,24 @@ def main():
     for task in ("knob", "ball"):
         p = load(f"policies/{task}.json")
         p["states"] = p["states"][:3]
+        p.pop("cycles", None)  # the cycle library has a harness of its own
         write("policy", f"{task}_3_states.json", json.dumps(p) + "\n")
     knob_policy = load("policies/knob.json")
     knob_policy["states"] = knob_policy["states"][:1]
     write("policy", "knob_format_1.json",
           variant(knob_policy, lambda d: d.update(format="fingergait-policy/1")))
     states = knob_policy["states"]
+    ball_policy = load("policies/ball.json")
+    ball_policy["states"] = ball_policy["states"][:3]
+    ball_policy["cycles"]["file"] = "policy.cycles"  # missing beside the harness's policy.json
+    write("policy", "ball_with_cycles.json", json.dumps(ball_policy) + "\n")
+
+    # Cycles files (policy/cycle_codec.h): the shipped one cut to a few records.
+    shipped_cycles = (ASSETS / "policies" / "ball.cycles").read_bytes()
+    small = first_cycles(shipped_cycles, 12)
+    write("cycles", "twelve_records.cycles", small)
+    write("cycles", "one_record.cycles", first_cycles(shipped_cycles, 1))
+    write("cycles", "truncated.cycles", small[:len(small) // 2])
 
     # A value-iteration checkpoint as save_training_run writes it: two entries, one curve row.
     bodies = []
