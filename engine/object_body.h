@@ -27,6 +27,15 @@ struct ObjectBuildContext {
   Eigen::Isometry3d hand_to_world = Eigen::Isometry3d::Identity();
   /// Angular speed cap for every body (simulation.cpp: ODE aborts when one overflows).
   double max_angular_speed = 0;
+  /// Height of the floor plane (world z, m), for decoration that stands on it.
+  double floor_height = 0;
+};
+
+/// A static cylinder in the world frame, for drawing: capped, along its local z.
+struct SceneryCylinder {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  double radius = 0;
+  double length = 0;
 };
 
 /// An object built into one simulation's world.
@@ -40,6 +49,8 @@ class ObjectBody {
   virtual ::dxGeom* geom() const = 0;
   /// Static geoms the fingers can touch and the object cannot (a jar under its lid).
   virtual std::vector<::dxGeom*> scenery() const { return {}; }
+  /// Cylinders drawn with the object that the simulation does not have (a knob's stand).
+  virtual std::vector<SceneryCylinder> decoration() const { return {}; }
   /// World rotation of the body at the start: object_state's identity orientation.
   virtual Eigen::Matrix3d start_rotation() const = 0;
   /// Called before every world step, after the hand's targets are applied.

@@ -206,6 +206,7 @@ void Simulation::build() {
   context.space = m.space;
   context.hand_to_world = H;
   context.max_angular_speed = kMaxAngularSpeed;
+  context.floor_height = world_config_.floor_height;
   m.object_body = task_.build_object(context);
   m.object = m.object_body->body();
   m.object_geom = m.object_body->geom();
@@ -588,6 +589,10 @@ std::vector<SceneryCylinder> Simulation::scenery_cylinders() const {
     out.push_back(c);
   }
   return out;
+}
+
+std::vector<SceneryCylinder> Simulation::decoration_cylinders() const {
+  return impl_->object_body->decoration();
 }
 
 Simulation::OdeHandles Simulation::ode_handles() const {

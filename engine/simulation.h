@@ -32,13 +32,6 @@ struct SimWarnings {
   int solver_messages = 0;
 };
 
-/// A static cylinder of the task's scenery (a jar), for drawing: capped, along its local z.
-struct SceneryCylinder {
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  double radius = 0;
-  double length = 0;
-};
-
 /// Outcome of one step.
 enum class StepStatus { kOk, kResetAfterNaN };
 
@@ -102,6 +95,8 @@ class Simulation {
   Eigen::Isometry3d object_pose() const;
   /// The task's static scenery cylinders, world frame.
   std::vector<SceneryCylinder> scenery_cylinders() const;
+  /// The cylinders the task's object is drawn with that are not simulated, world frame.
+  std::vector<SceneryCylinder> decoration_cylinders() const;
   /// Hand frame in the world.
   const Eigen::Isometry3d& hand_to_world() const { return task_.config().hand_to_world; }
   /// What went wrong so far.

@@ -153,9 +153,12 @@ void add_hand(std::vector<DrawItem>& out, const Simulation& sim, bool transparen
 void add_object(std::vector<DrawItem>& out, const Simulation& sim, const GizmoFrame& frame) {
   const TaskConfig& tc = sim.task().config();
   const Eigen::Isometry3d pose = sim.object_pose();
-  for (const SceneryCylinder& c : sim.scenery_cylinders())
-    out.push_back(
-        item(Shape::kCylinder, model(c.pose, Vector3d(c.radius, c.radius, c.length)), kScenery));
+  const auto cylinder = [](const SceneryCylinder& c, const Vector4f& color) {
+    return item(Shape::kCylinder, model(c.pose, Vector3d(c.radius, c.radius, c.length)), color);
+  };
+  for (const SceneryCylinder& c : sim.scenery_cylinders()) out.push_back(cylinder(c, kScenery));
+  // What the task's object stands on (a knob's stand), drawn only.
+  for (const SceneryCylinder& c : sim.decoration_cylinders()) out.push_back(cylinder(c, kStand));
   if (frame.angle_goal) {
     DrawItem dial =
         item(Shape::kCylinder,
@@ -163,15 +166,6 @@ void add_object(std::vector<DrawItem>& out, const Simulation& sim, const GizmoFr
     dial.pattern = Pattern::kDial;
     dial.color2 = kCurrent;
     out.push_back(dial);
-    // A stand from the dial's far face to the floor, when the axis is roughly vertical.
-    const Vector3d axis = frame.knob_ring.axis;
-    const Vector3d face = frame.knob_ring.centre;
-    if (std::abs(axis.z()) > 0.9 && face.z() < frame.start_position.z() && face.z() > 0.01) {
-      const Vector3d foot(face.x(), face.y(), 0);
-      out.push_back(rod_between(face, foot, 0.22 * tc.object_radius, kStand));
-      out.push_back(
-          rod_between(foot, foot + Vector3d(0, 0, 0.006), 1.3 * tc.object_radius, kStand));
-    }
   } else {
     DrawItem ball =
         item(Shape::kSphere, model(pose, Vector3d::Constant(tc.object_radius)), kCurrent);

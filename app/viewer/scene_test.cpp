@@ -60,6 +60,40 @@ TEST(Scene, BallShowsGhostBallWithThreeRingsAndArrows) {
   EXPECT_EQ(count(build_scene(s.episode(), s.gizmo(), t, GizmoState{}), Shape::kTorus), 0);
 }
 
+// The scene's cylinders are the forearm, the dial of an angle goal, and what the task's object
+// declares: its scenery (a jar) and its decoration (a stand), each drawn once where it is.
+TEST(Scene, DrawsTheStandsAndSceneryTheTaskDeclares) {
+  for (const TaskEntry& task : registered_tasks()) {
+    Session s(default_assets_dir(), task.name);
+    const Simulation& sim = s.episode().sim();
+    ViewToggles t;
+    t.goal_gizmo = t.contacts = t.forces = false;
+    std::vector<DrawItem> declared;
+    for (const auto& list : {sim.scenery_cylinders(), sim.decoration_cylinders()}) {
+      for (const SceneryCylinder& c : list) {
+        Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+        m.block<3, 3>(0, 0) =
+            c.pose.linear() * Eigen::Vector3d(c.radius, c.radius, c.length).asDiagonal();
+        m.block<3, 1>(0, 3) = c.pose.translation();
+        DrawItem d;
+        d.model = m.cast<float>();
+        declared.push_back(d);
+      }
+    }
+    std::vector<DrawItem> drawn;
+    for (const DrawItem& d : build_scene(s.episode(), s.gizmo(), t, GizmoState{}))
+      if (d.shape == Shape::kCylinder && d.pattern != Pattern::kDial) drawn.push_back(d);
+    ASSERT_EQ(drawn.size(), declared.size() + 1) << task.name;  // and the forearm
+    for (const DrawItem& want : declared) {
+      EXPECT_EQ(
+          std::count_if(drawn.begin(), drawn.end(),
+                        [&](const DrawItem& d) { return d.model.isApprox(want.model, 1e-5f); }),
+          1)
+          << task.name;
+    }
+  }
+}
+
 TEST(Scene, PickSurfaceHitsThePalmFromAbove) {
   Session s(default_assets_dir(), "ball");
   const Simulation& sim = s.episode().sim();

@@ -11,6 +11,44 @@
 
 namespace fg {
 
+namespace {
+
+// The stand (stand_to_floor): drawn only under an object whose far side faces down within
+// about 25 degrees and is higher than kStandMinHeight above the floor; its rod and foot plate
+// are these fractions of the object's radius, the plate this thick (m).
+constexpr double kStandMinDownCosine = 0.9;
+constexpr double kStandMinHeight = 0.01;
+constexpr double kStandRodRadius = 0.22;
+constexpr double kStandFootRadius = 1.3;
+constexpr double kStandFootThickness = 0.006;
+
+// The cylinder of `radius` whose axis runs from a to b (local +z towards b).
+SceneryCylinder cylinder_between(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                 double radius) {
+  const Eigen::Vector3d d = b - a;
+  SceneryCylinder c;
+  c.pose.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), d.normalized())
+                        .toRotationMatrix();
+  c.pose.translation() = (a + b) / 2;
+  c.radius = radius;
+  c.length = d.norm();
+  return c;
+}
+
+}  // namespace
+
+std::vector<SceneryCylinder> stand_to_floor(const Eigen::Vector3d& base,
+                                            const Eigen::Vector3d& down, double radius,
+                                            double floor_height) {
+  if (!(down.normalized().z() < -kStandMinDownCosine) ||
+      !(base.z() > floor_height + kStandMinHeight))
+    return {};
+  const Eigen::Vector3d foot(base.x(), base.y(), floor_height);
+  return {cylinder_between(base, foot, kStandRodRadius * radius),
+          cylinder_between(foot, foot + Eigen::Vector3d(0, 0, kStandFootThickness),
+                           kStandFootRadius * radius)};
+}
+
 AngleGoalTask::AngleGoalTask(TaskConfig config) : Task(std::move(config)) {
   if (this->config().object_kind != ObjectKind::kHingedCylinder)
     throw AssetError(this->config().source_file, "object.shape",

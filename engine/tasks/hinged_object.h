@@ -39,6 +39,13 @@ class HingedCylinderBody : public ObjectBody {
   double raw_angle_ = 0;
 };
 
+/// A stand from `base` to the floor, drawn and not simulated: a rod and a foot plate, for an
+/// object of radius `radius` whose far side from the hand faces `down` (world). Empty unless
+/// `down` is roughly straight down and `base` is above the floor.
+std::vector<SceneryCylinder> stand_to_floor(const Eigen::Vector3d& base,
+                                            const Eigen::Vector3d& down, double radius,
+                                            double floor_height);
+
 /// A task whose goal is an angle about the object's hinge axis: error |phi_goal - phi| (paper
 /// §5.1), goals uniform in the file's [angle_min, angle_max], nothing to drop.
 class AngleGoalTask : public Task {

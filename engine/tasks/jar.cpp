@@ -33,10 +33,13 @@ class JarBody : public HingedCylinderBody {
     dMatrix3 r;
     to_ode(start_rotation(), r);
     dGeomSetRotation(jar_, r);
+    stand_ =
+        stand_to_floor(centre - axis_ * (t.jar_height / 2), -axis_, t.jar_radius, c.floor_height);
     place_carrier(0);
   }
 
   std::vector<::dxGeom*> scenery() const override { return {jar_}; }
+  std::vector<SceneryCylinder> decoration() const override { return stand_; }
 
   void before_step(double) override {
     place_carrier(angle_rate());
@@ -71,6 +74,7 @@ class JarBody : public HingedCylinderBody {
   Eigen::Vector3d axis_;
   dBodyID carrier_ = nullptr;
   dGeomID jar_ = nullptr;
+  std::vector<SceneryCylinder> stand_;
 };
 
 }  // namespace

@@ -29,7 +29,7 @@ class JarTask : public AngleGoalTask {
  public:
   /// Reads the "thread" section of the task file; throws AssetError naming the field.
   explicit JarTask(TaskConfig config);
-  /// The lid on its carrier, and the jar as scenery.
+  /// The lid on its carrier, and the jar as scenery, drawn on a stand down to the floor.
   std::unique_ptr<ObjectBody> build_object(const ObjectBuildContext& c) const override;
   /// The angle still to turn (goal-relative) and, not goal-relative, the lid's axial travel
   /// from its start, scaled: where on the thread the lid is, which sets its height and its

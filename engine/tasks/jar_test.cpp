@@ -77,6 +77,28 @@ TEST(JarTask, TheJarIsSceneryUnderTheLid) {
   }
 }
 
+// What is drawn under the jar is the jar's own stand: from the jar's end away from the lid
+// straight down to the floor (not the knob's stand from the lid's face through the jar).
+TEST(JarTask, TheJarStandsOnTheFloor) {
+  const Assets a = load_assets(kAssets, "jar");
+  Episode episode(a, a.task->default_goal());
+  const Simulation& sim = episode.sim();
+  const SceneryCylinder jar = sim.scenery_cylinders().at(0);
+  const Eigen::Vector3d down =
+      (jar.pose.translation() - sim.object_pose().translation()).normalized();
+  ASSERT_LT(down.z(), -0.99);
+  const Eigen::Vector3d bottom = jar.pose.translation() + down * jar.length / 2;
+  const std::vector<SceneryCylinder> stand = sim.decoration_cylinders();
+  ASSERT_EQ(stand.size(), 2u);
+  const auto end = [](const SceneryCylinder& s, double side) {
+    return s.pose * Eigen::Vector3d(0, 0, side * s.length / 2);
+  };
+  EXPECT_LT((end(stand[0], -1) - bottom).norm(), 1e-12);
+  EXPECT_NEAR(end(stand[0], 1).z(), a.world.floor_height, 1e-12);
+  EXPECT_LT(stand[0].radius, jar.radius);
+  EXPECT_NEAR(end(stand[1], -1).z(), a.world.floor_height, 1e-12);
+}
+
 // Turned anywhere in its goal range, the lid stays above the jar, and it meets the jar's top at
 // the seat: the gap between the lid's far face and the jar is travel(angle) - travel(seat).
 TEST(JarTask, TheLidNeverSinksIntoTheJar) {

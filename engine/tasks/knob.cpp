@@ -2,8 +2,32 @@
 
 namespace fg {
 
+namespace {
+
+// The dial on a hinge to the world, drawn on a stand from its face away from the hand down to
+// the floor.
+class KnobBody : public HingedCylinderBody {
+ public:
+  KnobBody(const ObjectBuildContext& c, const TaskConfig& config)
+      : HingedCylinderBody(c, config, nullptr) {
+    const Eigen::Vector3d position = c.hand_to_world * config.object_position;
+    const Eigen::Vector3d axis = (c.hand_to_world.linear() * config.hinge_axis).normalized();
+    const Eigen::Vector3d away =
+        (c.hand_to_world.translation() - position).dot(axis) > 0 ? -axis : axis;
+    stand_ = stand_to_floor(position + away * (config.object_height / 2), away,
+                            config.object_radius, c.floor_height);
+  }
+
+  std::vector<SceneryCylinder> decoration() const override { return stand_; }
+
+ private:
+  std::vector<SceneryCylinder> stand_;
+};
+
+}  // namespace
+
 std::unique_ptr<ObjectBody> KnobTask::build_object(const ObjectBuildContext& c) const {
-  return std::make_unique<HingedCylinderBody>(c, config(), nullptr);
+  return std::make_unique<KnobBody>(c, config());
 }
 
 }  // namespace fg

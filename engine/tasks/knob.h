@@ -9,7 +9,7 @@ namespace fg {
 class KnobTask : public AngleGoalTask {
  public:
   using AngleGoalTask::AngleGoalTask;
-  /// The dial on a hinge to the world.
+  /// The dial on a hinge to the world, drawn on a stand down to the floor.
   std::unique_ptr<ObjectBody> build_object(const ObjectBuildContext& c) const override;
 };
 
