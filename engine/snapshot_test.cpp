@@ -37,8 +37,9 @@ class SnapshotTest : public ::testing::TestWithParam<const char*> {
  protected:
   void SetUp() override {
     assets_ = std::make_unique<Assets>(load_assets(kAssets, GetParam()));
-    // Close the hand on the object so the replay runs through many contacts.
-    targets_ = assets_->poses.get(std::string(GetParam()) == "knob" ? "power" : "cup");
+    // Close the hand on the object so the replay runs through many contacts: the palm faces
+    // down onto a dial or a lid, and up under the ball.
+    targets_ = assets_->poses.get(assets_->task->goal_kind() == GoalKind::kAngle ? "power" : "cup");
   }
   std::unique_ptr<Simulation> make_sim() const {
     return std::make_unique<Simulation>(assets_->hand, assets_->world, *assets_->task,
@@ -146,7 +147,7 @@ TEST_P(SnapshotTest, RestoreIsExactAndReproducesTheUnrestoredRun) {
   EXPECT_EQ(record(*fresh, kReplaySteps), from_start);
 }
 
-INSTANTIATE_TEST_SUITE_P(Tasks, SnapshotTest, ::testing::Values("knob", "ball"));
+INSTANTIATE_TEST_SUITE_P(Tasks, SnapshotTest, ::testing::Values("knob", "ball", "jar"));
 
 // Golden value: the shipped knob task from its start with targets "power", 60 steps. Pinned to
 // Debian 12, g++ 12.2, libode 0.16.2 (double precision), Eigen 3.4, Release (-O3) build on x86-64;

@@ -67,12 +67,13 @@ TEST(Rollout, ABallLeavingAfterTheCycleEndsIsADrop) {
 // Training and playback step through the same cycle runner: a rollout of a cycle ends in
 // exactly the state an episode driven by the same poses is in when its first cycle completes.
 TEST(Rollout, ACycleEndsWhereAnEpisodeCycleEnds) {
-  for (const char* task : {"knob", "ball"}) {
+  for (const TaskEntry& entry : registered_tasks()) {
+    const char* task = entry.name;
     const Assets assets = load_assets(FG_ASSETS_DIR, task);
     const LearningSetup setup = make_learning_setup(assets);
     const GaitPoses poses = decode_action(setup.basis, assets.hand, setup.initial_action);
     Goal far = assets.task->default_goal();
-    far.angle = 3.0;  // the knob far from its goal, so the cycle runs to its end
+    far.angle = 3.0;  // an angle goal far from the start, so the cycle runs to its end
     Simulation sim(assets.hand, assets.world, *assets.task, assets.start_pose());
     RolloutSettings settings = setup.rollout;
     const RolloutResult r = run_cycle(sim, sim.initial_snapshot(), far, poses, settings);

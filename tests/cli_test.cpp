@@ -134,7 +134,7 @@ class CliTest : public ::testing::Test {
 // ---- the copy itself is good, so every failure below comes from the one edit ----
 
 TEST_F(CliTest, UneditedCopyRuns) {
-  for (const char* task : {"knob", "ball"}) {
+  for (const char* task : {"knob", "ball", "jar"}) {
     const Outcome r = run_on_copy(task);
     EXPECT_TRUE(r.exited);
     EXPECT_EQ(r.status, 0) << r.err;

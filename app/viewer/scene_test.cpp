@@ -108,7 +108,7 @@ TEST(Scene, PickSurfaceHitsThePalmFromAbove) {
 }
 
 TEST(Scene, DefaultCameraLooksAtTheHand) {
-  for (const char* task : {"knob", "ball"}) {
+  for (const char* task : {"knob", "ball", "jar"}) {
     Session s(default_assets_dir(), task);
     const OrbitCamera c = default_camera(s.episode().sim());
     const auto px = c.project(s.episode().sim().hand_to_world().translation(), 800, 600);

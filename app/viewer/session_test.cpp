@@ -241,7 +241,7 @@ TEST(Session, SimulatedTimeAdvancesWhileAPlanIsInFlight) {
 }
 
 TEST(Session, IsDeterministicWithTheShippedAssets) {
-  for (const char* task : {"knob", "ball"}) {
+  for (const char* task : {"knob", "ball", "jar"}) {
     uint64_t hashes[2];
     for (uint64_t& h : hashes) {
       Session s(default_assets_dir(), task, PlannerClock::kBudgeted);
