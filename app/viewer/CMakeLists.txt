@@ -52,8 +52,8 @@ if(FINGERGAIT_TESTS)
   add_executable(fg_png_check png_check.cpp)
   target_link_libraries(fg_png_check PRIVATE PkgConfig::VIEWER_STB)
 
-  # The real viewer under Xvfb: screenshots of both tasks; skipped (77) without xvfb-run.
-  foreach(task knob ball)
+  # The real viewer under Xvfb: a screenshot of each task; skipped (77) without xvfb-run.
+  foreach(task knob ball jar)
     add_test(NAME viewer_smoke_${task}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer_smoke_test.sh $<TARGET_FILE:fingergait>
                      $<TARGET_FILE:fg_png_check> ${task} ${CMAKE_CURRENT_BINARY_DIR}/smoke)
