@@ -1,5 +1,5 @@
 // Structured libFuzzer harness: the input picks numbers of the shipped assets (hand.json,
-// world.json, poses.json and the knob's or the ball's task file) and replaces them (scaled,
+// world.json, poses.json and one registered task's file) and replaces them (scaled,
 // negated, zero, huge, tiny, raw bit patterns, integers), the result is written to a scratch
 // copy of the assets folder and loaded, and assets that load are simulated: the gait controller
 // on the task's cold-start action for 20 steps with one push of the object. Whatever passes the
@@ -7,7 +7,8 @@
 // here an abort so libFuzzer keeps the input), a sanitizer report, or an exception other than the
 // loaders' AssetError is a finding.
 //
-// Input: byte 0 picks the task (even: knob, odd: ball); then up to 8 records of 11 bytes each:
+// Input: byte 0 picks the task (modulo the number of registered tasks, in their order: 0 knob,
+// 1 ball, 2 jar); then up to 8 records of 11 bytes each:
 // a field index (2 bytes, modulo the number of numeric fields), a kind (1 byte) and 8 payload
 // bytes.
 
@@ -149,10 +150,13 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  static const Scene knob = load_scene("knob");
-  static const Scene ball = load_scene("ball");
+  static const std::vector<Scene> scenes = [] {
+    std::vector<Scene> out;
+    for (const fg::TaskEntry& t : fg::registered_tasks()) out.push_back(load_scene(t.name));
+    return out;
+  }();
   Bytes in(data, size);
-  const Scene& scene = (in.u8() & 1) ? ball : knob;
+  const Scene& scene = scenes[in.u8() % scenes.size()];
   std::vector<Json> files = scene.files;
   for (int record = 0; record < 8 && !in.empty(); ++record) {
     const Field& f = scene.fields[in.u16() % scene.fields.size()];

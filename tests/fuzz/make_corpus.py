@@ -153,6 +153,7 @@ def main():
     rng = random.Random(12)
     write("assets_sim", "knob_unchanged", b"\x00")
     write("assets_sim", "ball_unchanged", b"\x01")
+    write("assets_sim", "jar_unchanged", b"\x02")
     for i in range(6):
         data = bytes([i % 2]) + bytes(rng.randrange(256) for _ in range(11 * (1 + i % 3)))
         write("assets_sim", f"random_{i}", data)
