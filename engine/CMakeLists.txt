@@ -24,6 +24,7 @@ add_library(fg_engine
   tasks/jar.cpp
   tasks/knob.cpp
   tasks/registry.cpp
+  tasks/rigid_body.cpp
   world_config.cpp
 )
 target_include_directories(fg_engine PUBLIC ${PROJECT_SOURCE_DIR})

@@ -8,7 +8,7 @@
 #include <ode/ode.h>
 
 #include "engine/asset_error.h"
-#include "engine/ode_math.h"
+#include "engine/tasks/rigid_body.h"
 
 namespace fg {
 
@@ -101,20 +101,12 @@ class SphereBody : public ObjectBody {
  public:
   SphereBody(const ObjectBuildContext& c, const TaskConfig& config) {
     const Eigen::Isometry3d& H = c.hand_to_world;
-    const Eigen::Vector3d position = H * config.object_position;
-    body_ = dBodyCreate(c.world);
-    dBodySetPosition(body_, position.x(), position.y(), position.z());
     geom_ = dCreateSphere(c.space, config.object_radius);
     dMass mass;
     dMassSetSphereTotal(&mass, config.object_mass, config.object_radius);
     // The ball starts in the hand frame's orientation, so its identity is the hand's.
     start_rotation_ = H.linear();
-    dMatrix3 r;
-    to_ode(start_rotation_, r);
-    dBodySetRotation(body_, r);
-    dBodySetMass(body_, &mass);
-    dBodySetMaxAngularSpeed(body_, c.max_angular_speed);
-    dGeomSetBody(geom_, body_);
+    body_ = create_rigid_body(c, geom_, mass, H * config.object_position, start_rotation_);
   }
   ::dxBody* body() const override { return body_; }
   ::dxGeom* geom() const override { return geom_; }

@@ -7,7 +7,7 @@
 #include <ode/ode.h>
 
 #include "engine/asset_error.h"
-#include "engine/ode_math.h"
+#include "engine/tasks/rigid_body.h"
 
 namespace fg {
 
@@ -60,20 +60,13 @@ HingedCylinderBody::HingedCylinderBody(const ObjectBuildContext& c, const TaskCo
   const Eigen::Isometry3d& H = c.hand_to_world;
   const Eigen::Vector3d position = H * config.object_position;
   const Eigen::Vector3d axis = H.linear() * config.hinge_axis;
-  body_ = dBodyCreate(c.world);
-  dBodySetPosition(body_, position.x(), position.y(), position.z());
   // The cylinder's local z is the hinge axis.
   start_rotation_ =
       Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
   geom_ = dCreateCylinder(c.space, config.object_radius, config.object_height);
   dMass mass;
   dMassSetCylinderTotal(&mass, config.object_mass, 3, config.object_radius, config.object_height);
-  dMatrix3 r;
-  to_ode(start_rotation_, r);
-  dBodySetRotation(body_, r);
-  dBodySetMass(body_, &mass);
-  dBodySetMaxAngularSpeed(body_, c.max_angular_speed);
-  dGeomSetBody(geom_, body_);
+  body_ = create_rigid_body(c, geom_, mass, position, start_rotation_);
   hinge_ = dJointCreateHinge(c.world, nullptr);
   dJointAttach(hinge_, body_, carrier);
   dJointSetHingeAnchor(hinge_, position.x(), position.y(), position.z());

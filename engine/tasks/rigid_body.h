@@ -1,0 +1,19 @@
+#pragma once
+// What every task's object does in ODE to become one dynamic body: placed, given its mass and
+// the speed cap, and carrying its collision geom. Shared by the ball (ball.cpp) and the hinged
+// cylinders (hinged_object.cpp).
+
+#include <ode/ode.h>
+
+#include <Eigen/Geometry>
+
+#include "engine/object_body.h"
+
+namespace fg {
+
+/// A new dynamic body in the context's world at `position` with world `rotation` and `mass`,
+/// capped at the context's angular speed, with `geom` attached to it.
+dBodyID create_rigid_body(const ObjectBuildContext& c, dGeomID geom, const dMass& mass,
+                          const Eigen::Vector3d& position, const Eigen::Matrix3d& rotation);
+
+}  // namespace fg
