@@ -4,6 +4,14 @@
 
 namespace fg {
 
+namespace {
+
+// A phase has timed out when its time is within this of the limit (s): the time in a phase is a
+// sum of steps, whose rounding would otherwise let a phase of exactly N steps run one more.
+constexpr double kPhaseTimeSlack = 1e-9;
+
+}  // namespace
+
 const char* phase_name(Phase p) {
   switch (p) {
     case Phase::kApproach:
@@ -97,7 +105,7 @@ ControllerEvent update_controller(const ControllerParams& params, const Controll
     enter(s, Phase::kActuate, TransitionReason::kQualityReached, e);
   } else if (s.phase == Phase::kActuate && in.grasp_quality < params.quality_floor) {
     enter(s, Phase::kRelease, TransitionReason::kQualityLost, e);
-  } else if (s.time_in_phase >= params.max_phase_time - 1e-9) {
+  } else if (s.time_in_phase >= params.max_phase_time - kPhaseTimeSlack) {
     enter(s, next_phase(s.phase), TransitionReason::kTimeout, e);
   } else if (s.time_in_phase >= params.min_phase_time &&
              in.joint_speed < params.joint_speed_threshold) {

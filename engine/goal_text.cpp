@@ -82,7 +82,8 @@ Goal GoalText::resolve(const Task& task, std::optional<uint64_t> random_seed) co
   if (!quat.empty()) {
     const auto q = parse_number_list(quat, 4, "--goal-quat");
     const Eigen::Quaterniond r(q[0], q[1], q[2], q[3]);
-    if (r.norm() < 1e-9) throw std::invalid_argument("--goal-quat: expected a non-zero quaternion");
+    if (r.norm() < kMinDirectionNorm)
+      throw std::invalid_argument("--goal-quat: expected a non-zero quaternion");
     g.rotation = r.normalized();
   } else if (!knob && given()) {
     g.rotation = Eigen::Quaterniond::Identity();

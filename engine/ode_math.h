@@ -7,6 +7,10 @@
 
 namespace fg {
 
+/// ODE's index of the z axis, the direction argument of dMassSetCylinderTotal and
+/// dMassSetCapsuleTotal that lays the shape along its local z.
+constexpr int kOdeAxisZ = 3;
+
 /// `m` as ODE's dMatrix3 (3 rows of 4, the 4th column unused).
 inline void to_ode(const Eigen::Matrix3d& m, dMatrix3 r) {
   for (int i = 0; i < 3; ++i) {

@@ -7,6 +7,14 @@
 
 namespace fg {
 
+namespace {
+
+// A pose angle this far past its joint's limit (rad) is still at the limit: the rounding of an
+// angle written as decimal text.
+constexpr double kLimitSlack = 1e-9;
+
+}  // namespace
+
 const JointVector& PoseLibrary::get(const std::string& name) const {
   for (const auto& [pose_name, q] : poses) {
     if (pose_name == name) return q;
@@ -40,7 +48,7 @@ PoseLibrary load_pose_library(const std::string& file, const HandModel& hand) {
     for (int j = 0; j < kNumJoints; ++j) {
       const JointSpec& spec = hand.joint(j);
       q[j] = angles.at(j).number();
-      if (q[j] < spec.lower - 1e-9 || q[j] > spec.upper + 1e-9) {
+      if (q[j] < spec.lower - kLimitSlack || q[j] > spec.upper + kLimitSlack) {
         std::ostringstream os;
         os << "expected " << spec.name << " within [" << spec.lower << ", " << spec.upper
            << "], got " << q[j];

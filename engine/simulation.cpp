@@ -41,6 +41,10 @@ constexpr int kMaxContacts = 512;
 // any check of ours could run; capping it far above anything a hand does keeps a blow-up finite
 // so the NaN/blow-up check after the step can reset it.
 constexpr double kMaxAngularSpeed = 1000.0;
+// Beyond these a hand-sized scene has blown up, even while the numbers are still finite: a body
+// this far from the origin (m, each coordinate) or this fast (m/s, each component).
+constexpr double kMaxBodyCoordinate = 1e3;
+constexpr double kMaxBodySpeed = 1e2;
 
 Eigen::Vector3d vec(const dReal* v) { return from_ode_vector(v); }
 
@@ -228,7 +232,7 @@ void Simulation::build() {
       dBodySetRotation(body, r);
       const double cylinder = seg.length - 2 * seg.radius;
       dMass mass;
-      dMassSetCapsuleTotal(&mass, seg.mass, 3, seg.radius, cylinder);
+      dMassSetCapsuleTotal(&mass, seg.mass, kOdeAxisZ, seg.radius, cylinder);
       to_ode(kZToX, r);
       dMassRotate(&mass, r);
       dBodySetMass(body, &mass);
@@ -378,9 +382,10 @@ bool Simulation::state_is_finite() const {
     const dReal* q = dBodyGetQuaternion(b);
     const dReal* v = dBodyGetLinearVel(b);
     const dReal* w = dBodyGetAngularVel(b);
-    // Beyond these a hand-sized scene has blown up, even while the numbers are still finite.
     for (int i = 0; i < 3; ++i) {
-      if (!(std::abs(p[i]) < 1e3) || !(std::abs(v[i]) < 1e2) || !std::isfinite(w[i])) return false;
+      if (!(std::abs(p[i]) < kMaxBodyCoordinate) || !(std::abs(v[i]) < kMaxBodySpeed) ||
+          !std::isfinite(w[i]))
+        return false;
     }
     for (int i = 0; i < 4; ++i) {
       if (!std::isfinite(q[i])) return false;

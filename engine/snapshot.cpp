@@ -9,12 +9,12 @@ namespace fg {
 
 uint64_t snapshot_hash(const SimSnapshot& s) {
   // Hash field by field so padding bytes (unspecified) never enter the value.
-  uint64_t h = 1469598103934665603ull;
+  uint64_t h = kFnv1aOffsetBasis;
   auto mix = [&h](const void* data, size_t n) {
     const auto* p = static_cast<const unsigned char*>(data);
     for (size_t i = 0; i < n; ++i) {
       h ^= p[i];
-      h *= 1099511628211ull;
+      h *= kFnv1aPrime;
     }
   };
   for (const BodyState& b : s.bodies) {

@@ -13,6 +13,10 @@
 
 namespace fg {
 
+/// The 64-bit FNV-1a offset basis and prime, of snapshot_hash and the hashes built on it.
+constexpr uint64_t kFnv1aOffsetBasis = 1469598103934665603ull;
+constexpr uint64_t kFnv1aPrime = 1099511628211ull;
+
 /// Position, orientation (w, x, y, z) and velocities of one rigid body, world frame.
 struct BodyState {
   std::array<double, 3> position{};

@@ -29,7 +29,7 @@ Goal Task::goal_from_json(const JsonReader& r) const {
   }
   const auto q = r.at("quat").numbers<4>();
   const Eigen::Quaterniond rotation(q[0], q[1], q[2], q[3]);
-  if (rotation.norm() < 1e-9) r.at("quat").fail("expected a non-zero quaternion");
+  if (rotation.norm() < kMinDirectionNorm) r.at("quat").fail("expected a non-zero quaternion");
   g.rotation = rotation.normalized();
   g.offset = r.at("pos").vector3();
   return g;

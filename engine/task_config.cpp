@@ -11,7 +11,7 @@ namespace {
 
 Eigen::Vector3d unit_vec3(const JsonReader& r) {
   const Eigen::Vector3d v = r.vector3_in(-10, 10);
-  if (v.norm() < 1e-9) r.fail("expected a non-zero vector");
+  if (v.norm() < kMinDirectionNorm) r.fail("expected a non-zero vector");
   return v.normalized();
 }
 
@@ -67,7 +67,7 @@ TaskConfig load_task_config(const std::string& file) {
     std::array<double, 4> q{};
     for (size_t i = 0; i < 4; ++i) q[i] = quat.at(i).number_in(-1, 1);
     const Eigen::Quaterniond rotation(q[0], q[1], q[2], q[3]);
-    if (rotation.norm() < 1e-9)
+    if (rotation.norm() < kMinDirectionNorm)
       goal.at("default_quat").fail("expected a non-zero quaternion w, x, y, z");
     c.goal_default_rotation = rotation.normalized();
     c.goal_default_offset = goal.at("default_pos").vector3_in(-0.1, 0.1);
@@ -76,12 +76,12 @@ TaskConfig load_task_config(const std::string& file) {
     std::ostringstream os;
     const double angle =
         rotation_angle_between(Eigen::Quaterniond::Identity(), c.goal_default_rotation);
-    if (angle > c.goal_max_rotation + 1e-9) {
+    if (angle > c.goal_max_rotation + kGoalRotationSlack) {
       os << "expected a rotation within max_rotation (" << c.goal_max_rotation << " rad), got "
          << angle << " rad";
       goal.at("default_quat").fail(os.str());
     }
-    if (c.goal_default_offset.norm() > c.goal_max_offset + 1e-12) {
+    if (c.goal_default_offset.norm() > c.goal_max_offset + kGoalOffsetSlack) {
       os << "expected an offset within max_offset (" << c.goal_max_offset << " m), got "
          << c.goal_default_offset.norm() << " m";
       goal.at("default_pos").fail(os.str());

@@ -13,6 +13,14 @@ namespace fg {
 /// The manipulated object: a dial on a hinge (knob) or a free ball.
 enum class ObjectKind { kHingedCylinder, kFreeSphere };
 
+/// A direction (a hinge axis) or a quaternion, read from a file or the command line, shorter than
+/// this is refused as zero: it has nothing to normalise.
+constexpr double kMinDirectionNorm = 1e-9;
+/// How far a ball goal may lie past its range and still be in it: the rounding of a goal that was
+/// written as text and read back (rad of rotation, m of offset).
+constexpr double kGoalRotationSlack = 1e-9;
+constexpr double kGoalOffsetSlack = 1e-12;
+
 /// A validated task file.
 struct TaskConfig {
   std::string name;

@@ -244,7 +244,7 @@ uint64_t extend_state_hash(uint64_t h, uint64_t state_hash) {
   // FNV-1a, as snapshot_hash.
   for (int byte = 0; byte < 8; ++byte) {
     h ^= (state_hash >> (8 * byte)) & 0xffu;
-    h *= 1099511628211ull;
+    h *= kFnv1aPrime;
   }
   return h;
 }

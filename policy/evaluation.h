@@ -121,7 +121,7 @@ EvalSummary summarize(const std::vector<GoalResult>& results);
 /// goal order, each as 8 bytes least significant first.
 uint64_t combined_state_hash(const std::vector<GoalResult>& results);
 /// The FNV-1a offset basis combined_state_hash starts from.
-constexpr uint64_t kStateHashBasis = 1469598103934665603ull;
+constexpr uint64_t kStateHashBasis = kFnv1aOffsetBasis;
 /// combined_state_hash one goal at a time: `h` (from kStateHashBasis) extended by one goal's.
 uint64_t extend_state_hash(uint64_t h, uint64_t state_hash);
 

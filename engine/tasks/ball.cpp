@@ -64,10 +64,10 @@ void BallTask::check_goal(const Goal& g) const {
   std::ostringstream os;
   if (!g.rotation.coeffs().allFinite() || !g.offset.allFinite()) {
     os << "ball goal has a non-finite component";
-  } else if (angle > config().goal_max_rotation + 1e-9) {
+  } else if (angle > config().goal_max_rotation + kGoalRotationSlack) {
     os << "ball goal rotation " << angle << " rad exceeds the task's max_rotation "
        << config().goal_max_rotation << " (" << config().source_file << ": goal)";
-  } else if (g.offset.norm() > config().goal_max_offset + 1e-12) {
+  } else if (g.offset.norm() > config().goal_max_offset + kGoalOffsetSlack) {
     os << "ball goal offset " << g.offset.norm() << " m exceeds the task's max_offset "
        << config().goal_max_offset << " (" << config().source_file << ": goal)";
   } else {

@@ -7,6 +7,7 @@
 #include <ode/ode.h>
 
 #include "engine/asset_error.h"
+#include "engine/ode_math.h"
 #include "engine/tasks/rigid_body.h"
 
 namespace fg {
@@ -65,7 +66,8 @@ HingedCylinderBody::HingedCylinderBody(const ObjectBuildContext& c, const TaskCo
       Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
   geom_ = dCreateCylinder(c.space, config.object_radius, config.object_height);
   dMass mass;
-  dMassSetCylinderTotal(&mass, config.object_mass, 3, config.object_radius, config.object_height);
+  dMassSetCylinderTotal(&mass, config.object_mass, kOdeAxisZ, config.object_radius,
+                        config.object_height);
   body_ = create_rigid_body(c, geom_, mass, position, start_rotation_);
   hinge_ = dJointCreateHinge(c.world, nullptr);
   dJointAttach(hinge_, body_, carrier);

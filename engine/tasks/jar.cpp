@@ -12,6 +12,9 @@ namespace fg {
 
 namespace {
 
+// The seat lies at least this far below the start (rad), so the jar's top is under the lid.
+constexpr double kMinSeatDepth = 0.01;
+
 // The lid's carrier moves it along the axis; the jar is a static cylinder under it.
 class JarBody : public HingedCylinderBody {
  public:
@@ -85,7 +88,7 @@ JarTask::JarTask(TaskConfig config) : AngleGoalTask(std::move(config)) {
   thread_.pitch = t.at("pitch").number_in(1e-4, 0.02);
   const double min_goal = this->config().goal_angle_min;
   // Below the goal range and below the start, so the jar's top lies under the lid (JarBody).
-  thread_.seat_angle = t.at("seat_angle").number_in(-200, std::min(min_goal, -0.01));
+  thread_.seat_angle = t.at("seat_angle").number_in(-200, std::min(min_goal, -kMinSeatDepth));
   thread_.seat_torque = t.at("seat_torque").number_in(0, 10);
   thread_.seat_width = t.at("seat_width").number_in(0.01, 10);
   thread_.jar_radius = t.at("jar_radius").number_in(0.005, 0.2);
