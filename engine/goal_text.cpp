@@ -63,13 +63,13 @@ std::string GoalText::implied_task() const {
 }
 
 Goal GoalText::resolve(const Task& task, std::optional<uint64_t> random_seed) const {
-  const bool knob = task.goal_kind() == GoalKind::kAngle;
-  if (knob && (!quat.empty() || !pos.empty())) {
+  const bool angle_goal = task.goal_kind() == GoalKind::kAngle;
+  if (angle_goal && (!quat.empty() || !pos.empty())) {
     throw std::invalid_argument("--goal-quat/--goal-pos apply to tasks with a pose goal (" +
                                 tasks_of(GoalKind::kPose) + "); use --goal ANGLE for the " +
                                 task.name());
   }
-  if (!knob && angle)
+  if (!angle_goal && angle)
     throw std::invalid_argument("--goal applies to tasks with an angle goal (" +
                                 tasks_of(GoalKind::kAngle) +
                                 "); use --goal-quat/--goal-pos for the " + task.name());
@@ -85,13 +85,13 @@ Goal GoalText::resolve(const Task& task, std::optional<uint64_t> random_seed) co
     if (r.norm() < kMinDirectionNorm)
       throw std::invalid_argument("--goal-quat: expected a non-zero quaternion");
     g.rotation = r.normalized();
-  } else if (!knob && given()) {
+  } else if (!angle_goal && given()) {
     g.rotation = Eigen::Quaterniond::Identity();
   }
   if (!pos.empty()) {
     const auto p = parse_number_list(pos, 3, "--goal-pos");
     g.offset = Eigen::Vector3d(p[0], p[1], p[2]);
-  } else if (!knob && given()) {
+  } else if (!angle_goal && given()) {
     g.offset.setZero();
   }
   task.check_goal(g);

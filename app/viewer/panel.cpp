@@ -342,28 +342,28 @@ bool Panel::goal_section(Session& session) {
   const TaskConfig& tc = task.config();
   const Goal& goal = ep.goal();
   const ObjectState state = ep.sim().object_state();
-  const bool knob = task.goal_kind() == GoalKind::kAngle;
+  const bool angle_goal = task.goal_kind() == GoalKind::kAngle;
   // Refresh the fields from the goal unless the user is typing in one.
   if (!editing_) {
-    knob_deg_ = goal.angle * kDeg;
+    angle_deg_ = goal.angle * kDeg;
     const Eigen::AngleAxisd aa(goal.rotation);
     const Eigen::Vector3d rv = aa.axis() * aa.angle() * kDeg;
     for (int i = 0; i < 3; ++i) {
-      ball_rotation_deg_[i] = static_cast<float>(rv[i]);
-      ball_offset_mm_[i] = static_cast<float>(goal.offset[i] * 1000);
+      pose_rotation_deg_[i] = static_cast<float>(rv[i]);
+      pose_offset_mm_[i] = static_cast<float>(goal.offset[i] * 1000);
     }
   }
   Goal wanted = goal;
   bool apply = false;
   const double err = ep.task_error();
-  if (knob) {
+  if (angle_goal) {
     ImGui::TextColored(kGoalColor, "goal");
     ImGui::SameLine(84);
     ImGui::SetNextItemWidth(150);
-    apply |= ImGui::InputDouble("deg##goal", &knob_deg_, 5, 45, "%.1f",
+    apply |= ImGui::InputDouble("deg##goal", &angle_deg_, 5, 45, "%.1f",
                                 ImGuiInputTextFlags_EnterReturnsTrue);
     editing_ = ImGui::IsItemActive();
-    wanted.angle = knob_deg_ / kDeg;
+    wanted.angle = angle_deg_ / kDeg;
     ImGui::TextColored(kCurrentColor, "current");
     ImGui::SameLine(84);
     ImGui::Text("%.1f deg   error %.1f deg", state.angle * kDeg, err * kDeg);
@@ -377,21 +377,21 @@ bool Panel::goal_section(Session& session) {
     ImGui::TextColored(kGoalColor, "goal");
     ImGui::SameLine(84);
     ImGui::SetNextItemWidth(180);
-    apply |= ImGui::InputFloat3("rot (deg)", ball_rotation_deg_, "%.1f",
+    apply |= ImGui::InputFloat3("rot (deg)", pose_rotation_deg_, "%.1f",
                                 ImGuiInputTextFlags_EnterReturnsTrue);
     const bool active = ImGui::IsItemActive();
     ImGui::SetCursorPosX(84);
     ImGui::SetNextItemWidth(180);
-    apply |= ImGui::InputFloat3("offset (mm)", ball_offset_mm_, "%.1f",
+    apply |= ImGui::InputFloat3("offset (mm)", pose_offset_mm_, "%.1f",
                                 ImGuiInputTextFlags_EnterReturnsTrue);
     editing_ = active || ImGui::IsItemActive();
-    const Eigen::Vector3d rv(ball_rotation_deg_[0] / kDeg, ball_rotation_deg_[1] / kDeg,
-                             ball_rotation_deg_[2] / kDeg);
+    const Eigen::Vector3d rv(pose_rotation_deg_[0] / kDeg, pose_rotation_deg_[1] / kDeg,
+                             pose_rotation_deg_[2] / kDeg);
     wanted.rotation = rv.norm() > 1e-12
                           ? Eigen::Quaterniond(Eigen::AngleAxisd(rv.norm(), rv.normalized()))
                           : Eigen::Quaterniond::Identity();
     wanted.offset =
-        Eigen::Vector3d(ball_offset_mm_[0], ball_offset_mm_[1], ball_offset_mm_[2]) / 1000;
+        Eigen::Vector3d(pose_offset_mm_[0], pose_offset_mm_[1], pose_offset_mm_[2]) / 1000;
     ImGui::TextColored(kCurrentColor, "error");
     ImGui::SameLine(84);
     ImGui::Text("%.3f: %.1f deg, %.1f mm", err, task.rotation_error(state, goal) * kDeg,
@@ -410,7 +410,7 @@ bool Panel::goal_section(Session& session) {
   }
   const bool random = ImGui::Button("Random goal (R)");
   ImGui::SameLine();
-  if (knob) {
+  if (angle_goal) {
     ImGui::TextColored(kDim, "%.0f..%.0f deg; drag the marker", tc.goal_angle_min * kDeg,
                        tc.goal_angle_max * kDeg);
   } else {

@@ -63,9 +63,9 @@ class Panel {
   std::string goal_message_;
   bool goal_error_ = false;
   // Goal fields being typed in (kept while the field has focus).
-  double knob_deg_ = 0;
-  float ball_rotation_deg_[3] = {0, 0, 0};
-  float ball_offset_mm_[3] = {0, 0, 0};
+  double angle_deg_ = 0;
+  float pose_rotation_deg_[3] = {0, 0, 0};
+  float pose_offset_mm_[3] = {0, 0, 0};
   bool editing_ = false;
   bool policy_combo_open_ = false;
 };
