@@ -341,7 +341,7 @@ TEST_F(SimulationTest, BallStaysInTheCuppedHand) {
   }
   EXPECT_FALSE(episode.stats().dropped);
   EXPECT_FALSE(a.task->dropped(episode.sim().object_state()));
-  EXPECT_LT(max_distance, a.task->config().drop_distance);
+  EXPECT_LT(max_distance, dynamic_cast<const BallTask&>(*a.task).settings().drop_distance);
   EXPECT_FALSE(episode.sim().object_on_floor());
   EXPECT_FALSE(episode.sim().contacts().empty());
 }

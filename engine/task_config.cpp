@@ -1,9 +1,6 @@
 #include "engine/task_config.h"
 
-#include <sstream>
-
 #include "engine/json_reader.h"
-#include "engine/task.h"
 
 namespace fg {
 
@@ -55,37 +52,12 @@ TaskConfig load_task_config(const std::string& file) {
     c.goal_tolerance_rotation = root.at("controller").at("goal_tolerance").number_in(1e-6, M_PI);
   } else if (shape == "free_sphere") {
     c.object_kind = ObjectKind::kFreeSphere;
-    c.drop_distance = object.at("drop_distance").number_in(0.005, 1);
     c.rolling_resistance = object.at("rolling_resistance").number_in(0, 0.05);
     c.spinning_resistance = object.at("spinning_resistance").number_in(0, 0.05);
     const JsonReader goal = root.at("goal");
     c.goal_max_rotation = goal.at("max_rotation").number_in(0, M_PI);
     c.goal_max_offset = goal.at("max_offset").number_in(0, 0.1);
     c.position_scale = goal.at("position_scale").number_in(0.1, 1000);
-    const JsonReader quat = goal.at("default_quat");
-    quat.expect_array_size(4);
-    std::array<double, 4> q{};
-    for (size_t i = 0; i < 4; ++i) q[i] = quat.at(i).number_in(-1, 1);
-    const Eigen::Quaterniond rotation(q[0], q[1], q[2], q[3]);
-    if (rotation.norm() < kMinDirectionNorm)
-      goal.at("default_quat").fail("expected a non-zero quaternion w, x, y, z");
-    c.goal_default_rotation = rotation.normalized();
-    c.goal_default_offset = goal.at("default_pos").vector3_in(-0.1, 0.1);
-    // The default goal is a goal like any other: within the range, with BallTask::check_goal's
-    // tolerances, so a task that loads can always start on it.
-    std::ostringstream os;
-    const double angle =
-        rotation_angle_between(Eigen::Quaterniond::Identity(), c.goal_default_rotation);
-    if (angle > c.goal_max_rotation + kGoalRotationSlack) {
-      os << "expected a rotation within max_rotation (" << c.goal_max_rotation << " rad), got "
-         << angle << " rad";
-      goal.at("default_quat").fail(os.str());
-    }
-    if (c.goal_default_offset.norm() > c.goal_max_offset + kGoalOffsetSlack) {
-      os << "expected an offset within max_offset (" << c.goal_max_offset << " m), got "
-         << c.goal_default_offset.norm() << " m";
-      goal.at("default_pos").fail(os.str());
-    }
     const JsonReader controller = root.at("controller");
     c.goal_tolerance_rotation = controller.at("goal_tolerance_rotation").number_in(1e-6, M_PI);
     c.goal_tolerance_position = controller.at("goal_tolerance_position").number_in(1e-6, 0.1);

@@ -1,7 +1,9 @@
 #pragma once
 // What a task is made of, as data (assets/tasks/<name>.json): where the hand is, what the
 // object is, the goal range and the grasp-quality settings. Sections that later modules need
-// (controller, objective) are read by them from `document`, with the same error rules.
+// (controller, objective) are read by them from `document`, with the same error rules, and so
+// are the fields only one task uses (the ball's drop distance and default goal, the jar's
+// thread): its class in engine/tasks/ reads them.
 
 #include <string>
 
@@ -17,7 +19,7 @@ enum class ObjectKind { kHingedCylinder, kFreeSphere };
 /// this is refused as zero: it has nothing to normalise.
 constexpr double kMinDirectionNorm = 1e-9;
 /// How far a ball goal may lie past its range and still be in it: the rounding of a goal that was
-/// written as text and read back (rad of rotation, m of offset).
+/// written as text and read back (rad of rotation, m of offset; tasks/ball.cpp).
 constexpr double kGoalRotationSlack = 1e-9;
 constexpr double kGoalOffsetSlack = 1e-12;
 
@@ -42,8 +44,6 @@ struct TaskConfig {
   double object_friction = 1.0;
   /// Knob: dry friction torque of the hinge (N·m), so the dial stays where it is left.
   double hinge_friction_torque = 0.0;
-  /// Ball: a ball farther than this from its start (m, hand frame) has left the hand.
-  double drop_distance = 0.1;
   /// Ball: rolling and spinning resistance of a soft skin contact (m): the contact resists a
   /// rolling or spinning torque up to this length times its normal force (0 = rigid contact).
   double rolling_resistance = 0.0;
@@ -56,9 +56,6 @@ struct TaskConfig {
   /// Ball goal range: largest rotation from the start (rad) and largest offset (m).
   double goal_max_rotation = M_PI / 2;
   double goal_max_offset = 0.01;
-  /// Ball default goal: rotation from the start and offset (hand frame).
-  Eigen::Quaterniond goal_default_rotation = Eigen::Quaterniond::Identity();
-  Eigen::Vector3d goal_default_offset = Eigen::Vector3d::Zero();
   /// Ball: metres to task-error units, so 1 cm weighs like a comparable angle (paper §4.3).
   double position_scale = 10.0;
   /// The controller holds when the object is this close to the goal ("controller" section):

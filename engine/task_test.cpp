@@ -179,7 +179,7 @@ TEST(BallTask, GoalRatioIsTheWorsePartOverItsTolerance) {
 
 TEST(BallTask, DroppedBeyondTheDropDistance) {
   const BallTask t = ball();
-  const double d = t.config().drop_distance;
+  const double d = t.settings().drop_distance;
   ObjectState s;
   s.position = Eigen::Vector3d(0, 0, -0.999 * d);
   EXPECT_FALSE(t.dropped(s));
@@ -259,7 +259,7 @@ TEST(TaskConfig, ShippedFilesLoad) {
   EXPECT_EQ(k.start_pose, "dial_grip");
   const TaskConfig b = load_task_config(kAssets + "/tasks/ball.json");
   EXPECT_EQ(b.object_kind, ObjectKind::kFreeSphere);
-  EXPECT_DOUBLE_EQ(b.drop_distance, 0.07);
+  EXPECT_DOUBLE_EQ(BallTask(b).settings().drop_distance, 0.07);
   EXPECT_GT(b.rolling_resistance, 0);
   EXPECT_EQ(k.rolling_resistance, 0);  // a hinged dial has no rolling contact to soften
   // ypr (0, 12, 0) degrees: the fingers (+x) point 12 degrees below the horizon.
@@ -340,7 +340,7 @@ TEST(TaskConfig, BadFieldsNameFileAndField) {
   ball["goal"]["default_quat"] = {0, 1, 0, 0};
   std::ofstream(ball_file) << ball.dump();
   try {
-    load_task_config(ball_file);
+    BallTask{load_task_config(ball_file)};
     ADD_FAILURE() << "a default goal rotated by pi loaded with max_rotation pi/2";
   } catch (const AssetError& e) {
     EXPECT_EQ(std::string(e.what()),
@@ -352,7 +352,7 @@ TEST(TaskConfig, BadFieldsNameFileAndField) {
   ball["goal"]["default_pos"] = {0, 0.02, 0};
   std::ofstream(ball_file) << ball.dump();
   try {
-    load_task_config(ball_file);
+    BallTask{load_task_config(ball_file)};
     ADD_FAILURE() << "a default offset of 2 cm loaded with max_offset 1 cm";
   } catch (const AssetError& e) {
     EXPECT_EQ(std::string(e.what()),
@@ -364,7 +364,7 @@ TEST(TaskConfig, BadFieldsNameFileAndField) {
   ball["goal"]["default_quat"] = {0.7071, 0.7071, 0, 0};
   std::ofstream(ball_file) << ball.dump();
   EXPECT_NEAR(rotation_angle_between(Eigen::Quaterniond::Identity(),
-                                     load_task_config(ball_file).goal_default_rotation),
+                                     BallTask(load_task_config(ball_file)).default_goal().rotation),
               M_PI / 2, 1e-9);  // the edge of the range loads
   ball = JsonReader::parse_file(kAssets + "/tasks/ball.json");
   ball["controller"].erase("goal_tolerance_position");

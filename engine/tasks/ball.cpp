@@ -1,6 +1,7 @@
 #include "engine/tasks/ball.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -8,14 +9,41 @@
 #include <ode/ode.h>
 
 #include "engine/asset_error.h"
+#include "engine/json_reader.h"
 #include "engine/tasks/rigid_body.h"
 
 namespace fg {
 
 BallTask::BallTask(TaskConfig config) : Task(std::move(config)) {
-  if (this->config().object_kind != ObjectKind::kFreeSphere)
-    throw AssetError(this->config().source_file, "object.shape",
-                     "expected \"free_sphere\" for task " + this->config().name);
+  const TaskConfig& c = this->config();
+  if (c.object_kind != ObjectKind::kFreeSphere)
+    throw AssetError(c.source_file, "object.shape", "expected \"free_sphere\" for task " + c.name);
+  const JsonReader root(c.document, c.source_file);
+  settings_.drop_distance = root.at("object").at("drop_distance").number_in(0.005, 1);
+  const JsonReader goal = root.at("goal");
+  const JsonReader quat = goal.at("default_quat");
+  quat.expect_array_size(4);
+  std::array<double, 4> q{};
+  for (size_t i = 0; i < 4; ++i) q[i] = quat.at(i).number_in(-1, 1);
+  const Eigen::Quaterniond rotation(q[0], q[1], q[2], q[3]);
+  if (rotation.norm() < kMinDirectionNorm) quat.fail("expected a non-zero quaternion w, x, y, z");
+  settings_.default_rotation = rotation.normalized();
+  settings_.default_offset = goal.at("default_pos").vector3_in(-0.1, 0.1);
+  // The default goal is a goal like any other: within the range, with check_goal's
+  // tolerances, so a task that loads can always start on it.
+  std::ostringstream os;
+  const double angle =
+      rotation_angle_between(Eigen::Quaterniond::Identity(), settings_.default_rotation);
+  if (angle > c.goal_max_rotation + kGoalRotationSlack) {
+    os << "expected a rotation within max_rotation (" << c.goal_max_rotation << " rad), got "
+       << angle << " rad";
+    quat.fail(os.str());
+  }
+  if (settings_.default_offset.norm() > c.goal_max_offset + kGoalOffsetSlack) {
+    os << "expected an offset within max_offset (" << c.goal_max_offset << " m), got "
+       << settings_.default_offset.norm() << " m";
+    goal.at("default_pos").fail(os.str());
+  }
 }
 
 double BallTask::error(const ObjectState& s, const Goal& g) const {
@@ -38,7 +66,7 @@ double BallTask::goal_ratio(const ObjectState& s, const Goal& g) const {
 }
 
 bool BallTask::dropped(const ObjectState& s) const {
-  return !(s.position.norm() <= config().drop_distance);
+  return !(s.position.norm() <= settings_.drop_distance);
 }
 
 Goal BallTask::sample_goal(std::mt19937_64& rng) const {
@@ -78,8 +106,8 @@ void BallTask::check_goal(const Goal& g) const {
 
 Goal BallTask::default_goal() const {
   Goal g;
-  g.rotation = config().goal_default_rotation;
-  g.offset = config().goal_default_offset;
+  g.rotation = settings_.default_rotation;
+  g.offset = settings_.default_offset;
   return g;
 }
 

@@ -5,10 +5,23 @@
 
 namespace fg {
 
+/// The ball's own fields of the task file.
+struct BallSettings {
+  /// A ball farther than this from its start (m, hand frame) has left the hand
+  /// (object.drop_distance).
+  double drop_distance = 0.1;
+  /// The default goal: rotation from the start and offset (hand frame; goal.default_quat and
+  /// goal.default_pos).
+  Eigen::Quaterniond default_rotation = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d default_offset = Eigen::Vector3d::Zero();
+};
+
 /// Free ball in the hand: error scale*||x - xbar|| + ||log(thetabar^-1 theta)|| (paper §4.3, §5.2).
 class BallTask : public Task {
  public:
-  /// Throws AssetError naming `object.shape` unless the object is a free sphere.
+  /// Reads the ball's own fields; throws AssetError naming `object.shape` unless the object is
+  /// a free sphere, or naming the field that is out of range (the default goal: of the goal
+  /// range).
   explicit BallTask(TaskConfig config);
   double error(const ObjectState& s, const Goal& g) const override;
   double rotation_error(const ObjectState& s, const Goal& g) const override;
@@ -25,6 +38,11 @@ class BallTask : public Task {
   std::unique_ptr<ObjectBody> build_object(const ObjectBuildContext& c) const override;
   GoalKind goal_kind() const override { return GoalKind::kPose; }
   bool can_drop() const override { return true; }
+  /// The ball's own fields of the task file.
+  const BallSettings& settings() const { return settings_; }
+
+ private:
+  BallSettings settings_;
 };
 
 }  // namespace fg
