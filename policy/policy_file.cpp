@@ -13,6 +13,7 @@
 #include "engine/asset_error.h"
 #include "engine/file_util.h"
 #include "engine/json_reader.h"
+#include "engine/snapshot.h"
 #include "policy/cycle_codec.h"
 
 namespace fg {
@@ -44,11 +45,11 @@ constexpr std::array<const char*, 6> kUnhashedTaskSections = {"refine",    "plan
 void hash_bytes(uint64_t& h, const std::string& bytes) {
   for (char c : bytes) {
     h ^= static_cast<unsigned char>(c);
-    h *= 1099511628211ull;
+    h *= kFnv1aPrime;
   }
   // Separate files so moving bytes between them changes the hash.
   h ^= 0xff;
-  h *= 1099511628211ull;
+  h *= kFnv1aPrime;
 }
 
 std::string read_bytes(const std::filesystem::path& f, const std::string& why = "") {
@@ -99,7 +100,7 @@ void load_cycles(const JsonReader& c, const std::string& policy_path, CycleLibra
 uint64_t asset_hash(const Assets& assets) {
   namespace fs = std::filesystem;
   const fs::path dir(assets.directory);
-  uint64_t h = 1469598103934665603ull;
+  uint64_t h = kFnv1aOffsetBasis;
   for (const fs::path& f : {dir / "hand.json", dir / "world.json", dir / "poses.json"})
     hash_bytes(h, read_bytes(f));
   // The task file as canonical JSON without the usage-only sections.
