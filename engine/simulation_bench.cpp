@@ -13,7 +13,7 @@
 //                          of contact joints. Timed with the thread's CPU clock, its own cost
 //                          (clock_read_us) subtracted.
 //
-// Scenes: knob with targets "power" after 1 s, ball with targets "cup" after 1 s; every batch of
+// Scenes: knob and jar with targets "power" after 1 s, ball with "cup" after 1 s; every batch of
 // steps restarts from that saved snapshot so the hand stays in contact. Run a Release build:
 //   build/engine/simulation_bench --benchmark_min_time=2 --benchmark_repetitions=3
 
@@ -117,7 +117,8 @@ Scene& scene(const std::string& task) {
   s->assets = std::make_unique<Assets>(load_assets(kAssets, task));
   const Assets& a = *s->assets;
   s->sim = std::make_unique<Simulation>(a.hand, a.world, *a.task, a.start_pose());
-  s->sim->set_targets(a.poses.get(task == "knob" ? "power" : "cup"));
+  // The hand closes on a dial or lid in "power" and cups a ball.
+  s->sim->set_targets(a.poses.get(a.task->goal_kind() == GoalKind::kAngle ? "power" : "cup"));
   for (int i = 0; i < static_cast<int>(std::lround(1.0 / a.world.dt)); ++i) s->sim->step();
   s->in_contact = s->sim->save();
   s->ode = s->sim->ode_handles();
@@ -250,6 +251,9 @@ BENCHMARK_CAPTURE(BM_BareOdeStep, knob, "knob")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_BareOdeStep, ball, "ball")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Breakdown, knob, "knob")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Breakdown, ball, "ball")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_EngineStep, jar, "jar")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_BareOdeStep, jar, "jar")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Breakdown, jar, "jar")->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace fg
