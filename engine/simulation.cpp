@@ -177,8 +177,9 @@ void Simulation::build() {
   m.contact_erp = h * kc / (h * kc + dc);
   m.contact_cfm = 1.0 / (h * kc + dc);
   m.hand_object_mu = std::sqrt(hand_.friction * task_.config().object_friction);
-  m.rolling_resistance = task_.config().rolling_resistance;
-  m.spinning_resistance = task_.config().spinning_resistance;
+  const ContactResistance resistance = task_.contact_resistance();
+  m.rolling_resistance = resistance.rolling;
+  m.spinning_resistance = resistance.spinning;
 
   // Implicit PD (paper Eq. 1) as a spring-damper on the joint stops (docs/engine-notes.md §2).
   for (int i = 0; i < kNumJoints; ++i) {

@@ -278,7 +278,7 @@ TEST_F(SimulationTest, PowerGraspOnTheKnob) {
   const Assets& a = *knob_;
   Simulation sim(a.hand, a.world, *a.task, a.start_pose());
   sim.set_targets(a.poses.get("power"));
-  const Eigen::Vector3d axis = a.task->config().hinge_axis;
+  const Eigen::Vector3d axis = a.task->angle_goal()->axis;
   double max_offset = 0, max_off_axis = 0;
   for (int i = 0; i < steps_for(kSettleSeconds, a.world); ++i) {
     sim.step();
@@ -384,12 +384,12 @@ TEST_F(SimulationTest, BallFallsFromTheShippedHandHeldFlat) {
 // tan(theta) <= rho / r; with rigid contacts it rolls at any tilt.
 TEST_F(SimulationTest, SoftSkinHoldsABallBelowTheClosedFormTilt) {
   const TaskConfig& shipped = ball_->task->config();
-  const double rho = shipped.rolling_resistance, r = shipped.object_radius;
+  const double rho = ball_->task->contact_resistance().rolling, r = shipped.object_radius;
   ASSERT_GT(rho, 0);
   const double critical = std::atan(rho / r);
   auto drift_on_flat_palm = [&](double tilt, double rolling) {
     TaskConfig config = shipped;
-    config.rolling_resistance = rolling;
+    config.document["object"]["rolling_resistance"] = rolling;
     config.hand_to_world.linear() = Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitY()).matrix();
     // On the middle of the palm, clear of the fingers.
     config.object_position = Eigen::Vector3d(0, 0, ball_->hand.palm_half_extents.z() + r + 1e-4);

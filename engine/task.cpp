@@ -35,4 +35,12 @@ Goal Task::goal_from_json(const JsonReader& r) const {
   return g;
 }
 
+void Task::require_shape(const std::string& shape) const {
+  const JsonReader field =
+      JsonReader(config_.document, config_.source_file).at("object").at("shape");
+  const std::string got = field.string();
+  if (got != shape)
+    field.fail("expected \"" + shape + "\" for task " + config_.name + ", got \"" + got + "\"");
+}
+
 }  // namespace fg

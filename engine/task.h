@@ -51,6 +51,45 @@ struct ObjectFeatures {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
 };
 
+/// An angle goal (GoalKind::kAngle) and the cylinder on a hinge whose angle it is, as the task
+/// file gives them: what the viewer needs to show the goal and to pull the object. The
+/// cylinder's radius is TaskConfig::object_radius.
+struct AngleGoalSpec {
+  /// The hinge axis in the hand frame (unit; object.hinge_axis).
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+  /// The cylinder's height (m; object.height).
+  double height = 0.02;
+  /// Dry friction torque of the hinge (N·m; object.hinge_friction_torque), so the dial stays
+  /// where it is left.
+  double friction_torque = 0.0;
+  /// Goal range (rad, absolute) and default (goal.angle_min, angle_max, angle_default).
+  double min = -M_PI;
+  double max = M_PI;
+  double default_angle = 0;
+  /// The controller holds when the angle is this close to the goal (rad;
+  /// controller.goal_tolerance).
+  double tolerance = 0.05;
+};
+
+/// A pose goal (GoalKind::kPose), as the task file gives it: what the viewer needs to show it.
+struct PoseGoalSpec {
+  /// Goal range: largest rotation from the start (rad; goal.max_rotation) and largest offset
+  /// (m; goal.max_offset).
+  double max_rotation = M_PI / 2;
+  double max_offset = 0.01;
+  /// The controller holds when both are this close to the goal (rad and m;
+  /// controller.goal_tolerance_rotation and goal_tolerance_position).
+  double tolerance_rotation = 0.05;
+  double tolerance_position = 0.0;
+};
+
+/// How the hand's contacts with the object resist rolling and spinning (a soft skin): up to
+/// this length times the contact's normal force (m; 0 = a rigid contact).
+struct ContactResistance {
+  double rolling = 0.0;
+  double spinning = 0.0;
+};
+
 /// Task behaviour shared by the CLI, the viewer and the learner.
 class Task {
  public:
@@ -87,10 +126,20 @@ class Task {
   virtual GoalKind goal_kind() const = 0;
   /// Whether the object can leave the hand, so that a cycle can end in a drop.
   virtual bool can_drop() const = 0;
+  /// The angle goal of a GoalKind::kAngle task; nullptr for any other.
+  virtual const AngleGoalSpec* angle_goal() const { return nullptr; }
+  /// The pose goal of a GoalKind::kPose task; nullptr for any other.
+  virtual const PoseGoalSpec* pose_goal() const { return nullptr; }
+  /// The rolling and spinning resistance of the hand's contacts with the object.
+  virtual ContactResistance contact_resistance() const { return {}; }
   /// The goal as JSON, as in a goals file: {"angle"} or {"quat" (w, x, y, z), "pos"}.
   nlohmann::json goal_json(const Goal& g) const;
   /// The inverse of goal_json (not range-checked); throws AssetError naming the field.
   Goal goal_from_json(const JsonReader& r) const;
+
+ protected:
+  /// Throws AssetError naming `object.shape` unless the task file's object is `shape`.
+  void require_shape(const std::string& shape) const;
 
  private:
   TaskConfig config_;

@@ -1,9 +1,10 @@
 #pragma once
-// What a task is made of, as data (assets/tasks/<name>.json): where the hand is, what the
-// object is, the goal range and the grasp-quality settings. Sections that later modules need
-// (controller, objective) are read by them from `document`, with the same error rules, and so
-// are the fields only one task uses (the ball's drop distance and default goal, the jar's
-// thread): its class in engine/tasks/ reads them.
+// What a task is made of, as data (assets/tasks/<name>.json): where the hand is, what every
+// object has and the grasp-quality settings. Sections that later modules need (controller,
+// objective) are read by them from `document`, with the same error rules, and so are the fields
+// of one kind of object or goal (object.shape, a hinge, an angle or pose goal range, the
+// controller's goal tolerance, the ball's drop distance, the jar's thread): the task's class in
+// engine/tasks/ reads them.
 
 #include <string>
 
@@ -12,16 +13,9 @@
 
 namespace fg {
 
-/// The manipulated object: a dial on a hinge (knob) or a free ball.
-enum class ObjectKind { kHingedCylinder, kFreeSphere };
-
 /// A direction (a hinge axis) or a quaternion, read from a file or the command line, shorter than
 /// this is refused as zero: it has nothing to normalise.
 constexpr double kMinDirectionNorm = 1e-9;
-/// How far a ball goal may lie past its range and still be in it: the rounding of a goal that was
-/// written as text and read back (rad of rotation, m of offset; tasks/ball.cpp).
-constexpr double kGoalRotationSlack = 1e-9;
-constexpr double kGoalOffsetSlack = 1e-12;
 
 /// A validated task file.
 struct TaskConfig {
@@ -32,37 +26,17 @@ struct TaskConfig {
   /// Name of the pose in poses.json the hand starts in (and holds in `run` by default).
   std::string start_pose;
 
-  ObjectKind object_kind = ObjectKind::kFreeSphere;
+  // What every object has, whatever its shape or task, read here for every task file: the
+  // simulation, the grasp, the perturbation and the viewer use them without knowing the task.
+  // A shape's own dimensions (a cylinder's height and hinge), a goal's range and tolerance and
+  // a contact's rolling and spinning resistance (given by the ball's file only) belong to the
+  // task's class, which reads them from `document` (engine/tasks/).
   /// Object start position in the hand frame (m).
   Eigen::Vector3d object_position = Eigen::Vector3d::Zero();
-  /// Knob: the hinge axis in the hand frame (unit).
-  Eigen::Vector3d hinge_axis = Eigen::Vector3d::UnitZ();
+  /// Radius of the object (m): the sphere's, the cylinder's.
   double object_radius = 0.03;
-  /// Knob: cylinder height (m).
-  double object_height = 0.02;
   double object_mass = 0.1;
   double object_friction = 1.0;
-  /// Knob: dry friction torque of the hinge (N·m), so the dial stays where it is left.
-  double hinge_friction_torque = 0.0;
-  /// Ball: rolling and spinning resistance of a soft skin contact (m): the contact resists a
-  /// rolling or spinning torque up to this length times its normal force (0 = rigid contact).
-  double rolling_resistance = 0.0;
-  double spinning_resistance = 0.0;
-
-  /// Knob goal range (rad, absolute) and default.
-  double goal_angle_min = -M_PI;
-  double goal_angle_max = M_PI;
-  double goal_angle_default = 0;
-  /// Ball goal range: largest rotation from the start (rad) and largest offset (m).
-  double goal_max_rotation = M_PI / 2;
-  double goal_max_offset = 0.01;
-  /// Ball: metres to task-error units, so 1 cm weighs like a comparable angle (paper §4.3).
-  double position_scale = 10.0;
-  /// The controller holds when the object is this close to the goal ("controller" section):
-  /// knob `goal_tolerance` (rad); ball `goal_tolerance_rotation` (rad) and
-  /// `goal_tolerance_position` (m), both at once.
-  double goal_tolerance_rotation = 0.05;
-  double goal_tolerance_position = 0.0;
 
   /// Desired grasp quality Qbar (paper §3.1, §4.2).
   double quality_target = 0.5;

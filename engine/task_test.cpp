@@ -76,7 +76,7 @@ TEST(KnobTask, GoalRatioIsTheErrorOverTheTolerance) {
   ObjectState s;
   s.angle = 0.3;
   Goal g;
-  g.angle = 0.3 + 2 * t.config().goal_tolerance_rotation;
+  g.angle = 0.3 + 2 * t.settings().tolerance;
   EXPECT_NEAR(t.goal_ratio(s, g), 2.0, 1e-12);
 }
 
@@ -156,15 +156,16 @@ TEST(BallTask, ErrorWeighsPositionAndRotation) {
   g.rotation = about(0.2, Eigen::Vector3d::UnitZ());
   EXPECT_NEAR(t.position_error(s, g), 0.005, 1e-15);
   EXPECT_NEAR(t.rotation_error(s, g), 0.3, 1e-12);
-  EXPECT_NEAR(t.error(s, g), t.config().position_scale * 0.005 + 0.3, 1e-12);
-  EXPECT_DOUBLE_EQ(t.config().position_scale, 40.0);
+  EXPECT_NEAR(t.error(s, g), t.settings().position_scale * 0.005 + 0.3, 1e-12);
+  EXPECT_DOUBLE_EQ(t.settings().position_scale, 40.0);
 }
 
 // The hold test needs both parts within tolerance: a small rotation error does not buy a large
 // position error, unlike in the weighted error.
 TEST(BallTask, GoalRatioIsTheWorsePartOverItsTolerance) {
   const BallTask t = ball();
-  const double rot = t.config().goal_tolerance_rotation, pos = t.config().goal_tolerance_position;
+  const double rot = t.settings().goal.tolerance_rotation;
+  const double pos = t.settings().goal.tolerance_position;
   ObjectState s;
   Goal g;
   s.orientation = about(0.5 * rot, Eigen::Vector3d::UnitY());
@@ -193,10 +194,10 @@ TEST(BallTask, GoalRange) {
   const BallTask t = ball();
   EXPECT_NO_THROW(t.check_goal(t.default_goal()));
   Goal g;
-  g.rotation = about(t.config().goal_max_rotation + 0.01, Eigen::Vector3d::UnitX());
+  g.rotation = about(t.settings().goal.max_rotation + 0.01, Eigen::Vector3d::UnitX());
   EXPECT_THROW(t.check_goal(g), std::invalid_argument);
   g = Goal{};
-  g.offset = Eigen::Vector3d(0, 0, t.config().goal_max_offset * 1.01);
+  g.offset = Eigen::Vector3d(0, 0, t.settings().goal.max_offset * 1.01);
   EXPECT_THROW(t.check_goal(g), std::invalid_argument);
   g.offset = Eigen::Vector3d(std::nan(""), 0, 0);
   EXPECT_THROW(t.check_goal(g), std::invalid_argument);
@@ -217,7 +218,8 @@ TEST(BallTask, PolicyFeaturesComposeWithTheGoal) {
   g.offset = Eigen::Vector3d(0.004, 0, 0);
   g.rotation = about(0.3, Eigen::Vector3d(0, 0, 1));
   const ObjectFeatures r = t.policy_features(s, g);
-  EXPECT_TRUE(r.position.isApprox(t.config().position_scale * Eigen::Vector3d(0.006, 0, 0), 1e-12));
+  EXPECT_TRUE(
+      r.position.isApprox(t.settings().position_scale * Eigen::Vector3d(0.006, 0, 0), 1e-12));
   EXPECT_TRUE((r.rotation * g.rotation).isApprox(s.orientation, 1e-12));
   // The relative rotation's distance to identity is the task's rotation error.
   EXPECT_NEAR(rotation_angle_between(Eigen::Quaterniond::Identity(), r.rotation),
@@ -252,16 +254,28 @@ TEST(RegisteredTasks, KnobBallJar) {
   }
 }
 
+// The viewer finds a task's goal description by the kind of goal the task declares.
+TEST(RegisteredTasks, DescribeTheirGoalByItsKind) {
+  for (const TaskEntry& e : registered_tasks()) {
+    const auto task = e.make(load_task_config(kAssets + "/tasks/" + e.name + ".json"));
+    EXPECT_EQ(task->angle_goal() != nullptr, task->goal_kind() == GoalKind::kAngle) << e.name;
+    EXPECT_EQ(task->pose_goal() != nullptr, task->goal_kind() == GoalKind::kPose) << e.name;
+  }
+}
+
 TEST(TaskConfig, ShippedFilesLoad) {
   const TaskConfig k = load_task_config(kAssets + "/tasks/knob.json");
-  EXPECT_EQ(k.object_kind, ObjectKind::kHingedCylinder);
-  EXPECT_NEAR(k.hinge_axis.norm(), 1, 1e-15);
+  ASSERT_NE(KnobTask(k).angle_goal(), nullptr);
+  EXPECT_EQ(KnobTask(k).pose_goal(), nullptr);
+  EXPECT_NEAR(KnobTask(k).angle_goal()->axis.norm(), 1, 1e-15);
   EXPECT_EQ(k.start_pose, "dial_grip");
   const TaskConfig b = load_task_config(kAssets + "/tasks/ball.json");
-  EXPECT_EQ(b.object_kind, ObjectKind::kFreeSphere);
+  EXPECT_NE(BallTask(b).pose_goal(), nullptr);
+  EXPECT_EQ(BallTask(b).angle_goal(), nullptr);
   EXPECT_DOUBLE_EQ(BallTask(b).settings().drop_distance, 0.07);
-  EXPECT_GT(b.rolling_resistance, 0);
-  EXPECT_EQ(k.rolling_resistance, 0);  // a hinged dial has no rolling contact to soften
+  EXPECT_GT(BallTask(b).contact_resistance().rolling, 0);
+  // A hinged dial has no rolling contact to soften.
+  EXPECT_EQ(KnobTask(k).contact_resistance().rolling, 0);
   // ypr (0, 12, 0) degrees: the fingers (+x) point 12 degrees below the horizon.
   EXPECT_NEAR((b.hand_to_world.linear() * Eigen::Vector3d::UnitX()).z(), -std::sin(12 * M_PI / 180),
               1e-12);
@@ -288,10 +302,10 @@ TEST(TaskConfig, ATaskRefusesTheOtherShape) {
   };
   EXPECT_EQ(error_loading("knob", "ball"),
             (dir / "tasks" / "ball.json").string() +
-                ": object.shape: expected \"free_sphere\" for task ball");
+                ": object.shape: expected \"free_sphere\" for task ball, got \"hinged_cylinder\"");
   EXPECT_EQ(error_loading("ball", "knob"),
             (dir / "tasks" / "knob.json").string() +
-                ": object.shape: expected \"hinged_cylinder\" for task knob");
+                ": object.shape: expected \"hinged_cylinder\" for task knob, got \"free_sphere\"");
   fs::remove_all(dir);
 }
 
@@ -305,7 +319,7 @@ TEST(TaskConfig, BadFieldsNameFileAndField) {
     edit(d);
     std::ofstream(file) << d.dump();
     try {
-      load_task_config(file);
+      KnobTask{load_task_config(file)};
     } catch (const AssetError& e) {
       return e.what();
     }
@@ -316,7 +330,7 @@ TEST(TaskConfig, BadFieldsNameFileAndField) {
             }),
             file + ": object.hinge_axis: expected a non-zero vector");
   EXPECT_EQ(error_after([](nlohmann::json& d) { d["object"]["shape"] = "cube"; }),
-            file + ": object.shape: expected \"hinged_cylinder\" or \"free_sphere\", got \"cube\"");
+            file + ": object.shape: expected \"hinged_cylinder\" for task knob, got \"cube\"");
   EXPECT_EQ(error_after([](nlohmann::json& d) { d["goal"]["angle_default"] = 4; }),
             file + ": goal.angle_default: expected a number in [-3.14159, 3.14159], got 4");
   EXPECT_EQ(error_after([](nlohmann::json& d) { d["object"]["mass"] = -1; }),
@@ -328,7 +342,7 @@ TEST(TaskConfig, BadFieldsNameFileAndField) {
   ball["object"]["rolling_resistance"] = 0.5;
   std::ofstream(ball_file) << ball.dump();
   try {
-    load_task_config(ball_file);
+    BallTask{load_task_config(ball_file)};
     ADD_FAILURE() << "a 0.5 m rolling resistance loaded";
   } catch (const AssetError& e) {
     EXPECT_EQ(std::string(e.what()),
@@ -370,7 +384,7 @@ TEST(TaskConfig, BadFieldsNameFileAndField) {
   ball["controller"].erase("goal_tolerance_position");
   std::ofstream(ball_file) << ball.dump();
   try {
-    load_task_config(ball_file);
+    BallTask{load_task_config(ball_file)};
     ADD_FAILURE() << "a ball task without a position tolerance loaded";
   } catch (const AssetError& e) {
     EXPECT_EQ(std::string(e.what()),

@@ -76,33 +76,36 @@ double Ring::angle_of(const Eigen::Vector3d& p) const {
 }
 
 GizmoFrame gizmo_frame(const Simulation& sim) {
-  const TaskConfig& tc = sim.task().config();
+  const Task& task = sim.task();
   const BodyState& b = sim.initial_snapshot().bodies[kNumSegments];
   GizmoFrame f;
-  f.angle_goal = sim.task().goal_kind() == GoalKind::kAngle;
+  const AngleGoalSpec* angle = task.angle_goal();
+  f.angle_goal = angle != nullptr;
   f.hand_to_world = sim.hand_to_world();
   f.start_position = Eigen::Vector3d(b.position[0], b.position[1], b.position[2]);
   f.start_rotation =
       Eigen::Quaterniond(b.quaternion[0], b.quaternion[1], b.quaternion[2], b.quaternion[3])
           .normalized()
           .toRotationMatrix();
-  f.object_radius = tc.object_radius;
-  f.object_height = tc.object_height;
-  f.angle_min = tc.goal_angle_min;
-  f.angle_max = tc.goal_angle_max;
-  f.max_rotation = tc.goal_max_rotation;
-  f.max_offset = tc.goal_max_offset;
-  if (f.angle_goal) {
+  f.object_radius = task.config().object_radius;
+  if (const PoseGoalSpec* pose = task.pose_goal()) {
+    f.max_rotation = pose->max_rotation;
+    f.max_offset = pose->max_offset;
+  }
+  if (angle) {
+    f.object_height = angle->height;
+    f.angle_min = angle->min;
+    f.angle_max = angle->max;
     // The hinge turns the dial about its local z; angle 0 is the dial's local x at the start.
     Ring& r = f.knob_ring;
-    r.axis = (f.hand_to_world.linear() * tc.hinge_axis).normalized();
+    r.axis = (f.hand_to_world.linear() * angle->axis).normalized();
     r.zero_dir =
         (f.start_rotation.col(0) - f.start_rotation.col(0).dot(r.axis) * r.axis).normalized();
     // On the dial's face away from the hand, where the fingers do not cover it.
     const double side =
         (f.hand_to_world.translation() - f.start_position).dot(r.axis) > 0 ? -1.0 : 1.0;
-    r.centre = f.start_position + side * r.axis * (tc.object_height / 2);
-    r.radius = 1.5 * tc.object_radius;
+    r.centre = f.start_position + side * r.axis * (angle->height / 2);
+    r.radius = 1.5 * f.object_radius;
   }
   return f;
 }

@@ -14,23 +14,32 @@ namespace {
 // the lever, and with it the force, stays bounded near the axis.
 constexpr double kMinLeverFraction = 0.25;
 
-bool is_knob(const TaskConfig& task) { return task.object_kind == ObjectKind::kHingedCylinder; }
-
 // The knob's hinge axis in the world (the cylinder's local z).
 Vector3d hinge_axis(const Eigen::Isometry3d& pose) { return pose.linear().col(2); }
 
 }  // namespace
 
-std::optional<double> intersect_object(const Ray& ray, const TaskConfig& task,
-                                       const Eigen::Isometry3d& pose) {
-  if (is_knob(task))
-    return intersect_cylinder(ray, pose, task.object_radius, task.object_height / 2);
-  return intersect_sphere(ray, pose.translation(), task.object_radius);
+PullObject pull_object(const Task& task) {
+  PullObject o;
+  o.radius = task.config().object_radius;
+  o.mass = task.config().object_mass;
+  if (const AngleGoalSpec* hinge = task.angle_goal()) {
+    o.hinged = true;
+    o.height = hinge->height;
+    o.friction_torque = hinge->friction_torque;
+  }
+  return o;
 }
 
-std::optional<ObjectPull> start_pull(const Ray& ray, const TaskConfig& task,
+std::optional<double> intersect_object(const Ray& ray, const PullObject& object,
+                                       const Eigen::Isometry3d& pose) {
+  if (object.hinged) return intersect_cylinder(ray, pose, object.radius, object.height / 2);
+  return intersect_sphere(ray, pose.translation(), object.radius);
+}
+
+std::optional<ObjectPull> start_pull(const Ray& ray, const PullObject& object,
                                      const Eigen::Isometry3d& pose) {
-  const std::optional<double> t = intersect_object(ray, task, pose);
+  const std::optional<double> t = intersect_object(ray, object, pose);
   if (!t) return std::nullopt;
   ObjectPull p;
   const Vector3d at = ray.at(*t);
@@ -47,10 +56,11 @@ void move_pull(ObjectPull& pull, const Ray& ray) {
     pull.target = ray.at(*t);
 }
 
-Matrix3d point_mass(const TaskConfig& task, const Eigen::Isometry3d& pose, const Vector3d& offset) {
-  const double m = task.object_mass;
-  const double r = task.object_radius;
-  if (!is_knob(task)) {
+Matrix3d point_mass(const PullObject& object, const Eigen::Isometry3d& pose,
+                    const Vector3d& offset) {
+  const double m = object.mass;
+  const double r = object.radius;
+  if (!object.hinged) {
     // A force f at offset o accelerates the point by f / m + (I^-1 (o x f)) x o; for a solid
     // sphere (ODE's dMassSetSphereTotal) I is 2/5 m r^2 about every axis.
     const double inertia = 0.4 * m * r * r;
@@ -70,7 +80,7 @@ Matrix3d point_mass(const TaskConfig& task, const Eigen::Isometry3d& pose, const
   return inertia / (arm * arm) * tangent * tangent.transpose();
 }
 
-Vector3d pull_force(const ObjectPull& pull, const TaskConfig& task, const ObjectMotion& motion,
+Vector3d pull_force(const ObjectPull& pull, const PullObject& object, const ObjectMotion& motion,
                     double dt, const SpringParams& params) {
   const Vector3d point = pull.grab_point(motion.pose);
   const Vector3d offset = point - motion.pose.translation();
@@ -78,21 +88,21 @@ Vector3d pull_force(const ObjectPull& pull, const TaskConfig& task, const Object
   const Vector3d stretch = pull.target - point;
   const double omega = std::min(params.omega, params.max_omega_dt / dt);
   // F = M (omega^2 stretch - 2 zeta omega v): a unit-mass spring-damper for the grab point.
-  Vector3d f = point_mass(task, motion.pose, offset) *
+  Vector3d f = point_mass(object, motion.pose, offset) *
                (omega * omega * stretch - 2 * params.damping_ratio * omega * velocity);
-  if (is_knob(task) && task.hinge_friction_torque > 0) {
+  if (object.hinged && object.friction_torque > 0) {
     // The hinge friction's breakaway force along the tangent, towards the target. It never
     // exceeds the friction, so on its own it cannot move the dial.
     const Vector3d lever = hinge_axis(motion.pose).cross(offset);
     const double length = lever.norm();
     if (length > 1e-12) {
       const Vector3d tangent = lever / length;
-      const double arm = std::max(length, kMinLeverFraction * task.object_radius);
-      f += tangent * (task.hinge_friction_torque / arm) *
+      const double arm = std::max(length, kMinLeverFraction * object.radius);
+      f += tangent * (object.friction_torque / arm) *
            std::tanh(stretch.dot(tangent) / params.friction_ramp);
     }
   }
-  const double max_force = params.max_acceleration * task.object_mass;
+  const double max_force = params.max_acceleration * object.mass;
   const double norm = f.norm();
   if (norm > max_force) f *= max_force / norm;
   return f;
@@ -105,7 +115,7 @@ Vector3d apply_pull(Simulation& sim, const ObjectPull& pull, const SpringParams&
   motion.pose = sim.object_pose();
   motion.linear_velocity = R * s.linear_velocity;
   motion.angular_velocity = R * s.angular_velocity;
-  const Vector3d f = pull_force(pull, sim.task().config(), motion, sim.dt(), params);
+  const Vector3d f = pull_force(pull, pull_object(sim.task()), motion, sim.dt(), params);
   // push_object takes an impulse over the step and the point, both in the hand frame.
   const Vector3d offset = pull.grab_point(motion.pose) - motion.pose.translation();
   sim.push_object(R.transpose() * f * sim.dt(), R.transpose() * offset);

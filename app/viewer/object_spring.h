@@ -18,7 +18,7 @@
 
 #include "app/viewer/camera.h"
 #include "engine/simulation.h"
-#include "engine/task_config.h"
+#include "engine/task.h"
 
 namespace fg::viewer {
 
@@ -61,12 +61,26 @@ struct ObjectMotion {
   Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();
 };
 
-/// Nearest t >= 0 where the ray enters the task's object at `pose` (sphere or capped cylinder).
-std::optional<double> intersect_object(const Ray& ray, const TaskConfig& task,
+/// What the pull needs of the task's object: its size and mass, and whether it is a free sphere
+/// or a capped cylinder on a hinge along its local z, with the hinge's dry friction.
+struct PullObject {
+  double radius = 0.03;
+  double mass = 0.1;
+  bool hinged = false;
+  /// The hinged cylinder's height (m) and its hinge's dry friction torque (N·m).
+  double height = 0.0;
+  double friction_torque = 0.0;
+};
+
+/// The task's object: the hinged cylinder of its angle goal (Task::angle_goal), else a sphere.
+PullObject pull_object(const Task& task);
+
+/// Nearest t >= 0 where the ray enters the object at `pose` (sphere or capped cylinder).
+std::optional<double> intersect_object(const Ray& ray, const PullObject& object,
                                        const Eigen::Isometry3d& pose);
 
 /// A pull at the point where the ray enters the object, target on it; nullopt on a miss.
-std::optional<ObjectPull> start_pull(const Ray& ray, const TaskConfig& task,
+std::optional<ObjectPull> start_pull(const Ray& ray, const PullObject& object,
                                      const Eigen::Isometry3d& pose);
 
 /// Moves the target to where the ray crosses the pull's plane (kept when it does not).
@@ -74,11 +88,11 @@ void move_pull(ObjectPull& pull, const Ray& ray);
 
 /// The mass the point at `offset` from the object's centre feels (kg, world frame): a force f
 /// there accelerates it by the inverse of this times f (a pseudo-inverse for the knob).
-Eigen::Matrix3d point_mass(const TaskConfig& task, const Eigen::Isometry3d& pose,
+Eigen::Matrix3d point_mass(const PullObject& object, const Eigen::Isometry3d& pose,
                            const Eigen::Vector3d& offset);
 
 /// The spring-damper force on the grab point (N, world frame) for a step of `dt` seconds.
-Eigen::Vector3d pull_force(const ObjectPull& pull, const TaskConfig& task,
+Eigen::Vector3d pull_force(const ObjectPull& pull, const PullObject& object,
                            const ObjectMotion& motion, double dt, const SpringParams& params = {});
 
 /// Pushes the simulation's object with the pull's force during its next step; returns the force.

@@ -18,22 +18,21 @@ using Eigen::Vector3d;
 
 constexpr double kDt = 0.017;
 
-TaskConfig ball_task() {
-  TaskConfig t;
-  t.object_kind = ObjectKind::kFreeSphere;
-  t.object_radius = 0.033;
-  t.object_mass = 0.06;
-  return t;
+PullObject ball_object() {
+  PullObject o;
+  o.radius = 0.033;
+  o.mass = 0.06;
+  return o;
 }
 
-TaskConfig knob_task() {
-  TaskConfig t;
-  t.object_kind = ObjectKind::kHingedCylinder;
-  t.object_radius = 0.03;
-  t.object_height = 0.03;
-  t.object_mass = 0.1;
-  t.hinge_friction_torque = 0.03;
-  return t;
+PullObject knob_object() {
+  PullObject o;
+  o.hinged = true;
+  o.radius = 0.03;
+  o.height = 0.03;
+  o.mass = 0.1;
+  o.friction_torque = 0.03;
+  return o;
 }
 
 Isometry3d pose_at(const Vector3d& centre) {
@@ -44,8 +43,8 @@ Isometry3d pose_at(const Vector3d& centre) {
 }
 
 TEST(ObjectSpring, GrabsTheBallWhereTheRayEntersIt) {
-  const TaskConfig task = ball_task();
-  const double r = task.object_radius;
+  const PullObject object = ball_object();
+  const double r = object.radius;
   const Vector3d centre(0.05, 0.02, 0.3);
   const Isometry3d pose = pose_at(centre);
   // A ray passing h from the centre enters it at depth sqrt(r^2 - h^2) before the closest point.
@@ -53,7 +52,7 @@ TEST(ObjectSpring, GrabsTheBallWhereTheRayEntersIt) {
   const Vector3d side = dir.cross(Vector3d::UnitZ()).normalized();
   const double h = 0.6 * r;
   const Ray ray{centre - 0.4 * dir + h * side, dir};
-  const auto pull = start_pull(ray, task, pose);
+  const auto pull = start_pull(ray, object, pose);
   ASSERT_TRUE(pull);
   const Vector3d expected = centre + h * side - std::sqrt(r * r - h * h) * dir;
   EXPECT_LT((pull->grab_point(pose) - expected).norm(), 1e-12);
@@ -69,40 +68,40 @@ TEST(ObjectSpring, GrabsTheBallWhereTheRayEntersIt) {
   EXPECT_NEAR((pull->grab_point(moved) - moved.translation()).norm(), r, 1e-12);
   // Passing just outside misses.
   const Ray miss{centre - 0.4 * dir + 1.01 * r * side, dir};
-  EXPECT_FALSE(start_pull(miss, task, pose));
+  EXPECT_FALSE(start_pull(miss, object, pose));
 }
 
 TEST(ObjectSpring, GrabsTheKnobOnItsCapAndItsSide) {
-  const TaskConfig task = knob_task();
-  const double r = task.object_radius, half = task.object_height / 2;
+  const PullObject object = knob_object();
+  const double r = object.radius, half = object.height / 2;
   const Isometry3d pose = pose_at(Vector3d(0.1, 0, 0.2));
   const Vector3d axis = pose.linear().col(2), across = pose.linear().col(0);
   const Vector3d c = pose.translation();
   // Down the axis, off centre: onto the cap.
   const Ray down{c + 0.5 * r * across + 0.3 * axis, -axis};
-  const auto cap = intersect_object(down, task, pose);
+  const auto cap = intersect_object(down, object, pose);
   ASSERT_TRUE(cap);
   EXPECT_NEAR(*cap, 0.3 - half, 1e-12);
   // Square to the axis: onto the side.
   const Ray in{c + 0.3 * across + 0.2 * half * axis, -across};
-  const auto side = intersect_object(in, task, pose);
+  const auto side = intersect_object(in, object, pose);
   ASSERT_TRUE(side);
   EXPECT_NEAR(*side, 0.3 - r, 1e-12);
   // Past the rim, beyond the cap, and the eye inside.
-  EXPECT_FALSE(intersect_object(Ray{c + 1.1 * r * across + 0.3 * axis, -axis}, task, pose));
-  EXPECT_FALSE(intersect_object(Ray{c + 0.3 * across + 1.1 * half * axis, -across}, task, pose));
-  EXPECT_EQ(*intersect_object(Ray{c, across}, task, pose), 0);
+  EXPECT_FALSE(intersect_object(Ray{c + 1.1 * r * across + 0.3 * axis, -axis}, object, pose));
+  EXPECT_FALSE(intersect_object(Ray{c + 0.3 * across + 1.1 * half * axis, -across}, object, pose));
+  EXPECT_EQ(*intersect_object(Ray{c, across}, object, pose), 0);
   // Slanted rays from above and outside: through the side just below the cap's edge, or
   // starting higher, onto the cap just inside it.
   const Vector3d slant = (-across - 0.2 * axis).normalized();
   const Ray low{c + 0.1 * across + (half + 0.01) * axis, slant};
-  const auto t_low = intersect_object(low, task, pose);
+  const auto t_low = intersect_object(low, object, pose);
   ASSERT_TRUE(t_low);
   const Vector3d p_low = pose.inverse() * low.at(*t_low);
   EXPECT_NEAR(std::hypot(p_low.x(), p_low.y()), r, 1e-12);
   EXPECT_NEAR(p_low.z(), half - 0.004, 1e-12);
   const Ray high{c + 0.1 * across + (half + 0.018) * axis, slant};
-  const auto t_high = intersect_object(high, task, pose);
+  const auto t_high = intersect_object(high, object, pose);
   ASSERT_TRUE(t_high);
   const Vector3d p_high = pose.inverse() * high.at(*t_high);
   EXPECT_NEAR(std::hypot(p_high.x(), p_high.y()), 0.01, 1e-12);
@@ -110,10 +109,10 @@ TEST(ObjectSpring, GrabsTheKnobOnItsCapAndItsSide) {
 }
 
 TEST(ObjectSpring, TheTargetFollowsTheCursorInThePlaneFacingTheCamera) {
-  const TaskConfig task = ball_task();
+  const PullObject object = ball_object();
   const Isometry3d pose = pose_at(Vector3d(0, 0, 0.3));
   const Vector3d eye(0.4, -0.1, 0.45);
-  auto pull = start_pull(Ray{eye, (pose.translation() - eye).normalized()}, task, pose);
+  auto pull = start_pull(Ray{eye, (pose.translation() - eye).normalized()}, object, pose);
   ASSERT_TRUE(pull);
   const Vector3d aim = pose.translation() + Vector3d(0.02, 0.05, 0.04);
   const Ray ray{eye, (aim - eye).normalized()};
@@ -127,8 +126,8 @@ TEST(ObjectSpring, TheTargetFollowsTheCursorInThePlaneFacingTheCamera) {
 }
 
 TEST(ObjectSpring, TheBallsSpringIsItsMassAlongTheRadiusAndLessAcross) {
-  const TaskConfig task = ball_task();
-  const double m = task.object_mass, r = task.object_radius;
+  const PullObject object = ball_object();
+  const double m = object.mass, r = object.radius;
   const SpringParams params;
   const double w = params.omega;  // 25 rad/s is within the stability bound at 17 ms
   ASSERT_LT(w * kDt, params.max_omega_dt);
@@ -140,7 +139,7 @@ TEST(ObjectSpring, TheBallsSpringIsItsMassAlongTheRadiusAndLessAcross) {
   const Vector3d grab = pull.grab_point(motion.pose);
   const auto force = [&](const Vector3d& stretch) {
     pull.target = grab + stretch;
-    return pull_force(pull, task, motion, kDt, params);
+    return pull_force(pull, object, motion, kDt, params);
   };
   // Along the radius the whole mass follows: F = m w^2 s.
   EXPECT_LT((force(0.01 * u) - m * w * w * 0.01 * u).norm(), 1e-12);
@@ -154,23 +153,23 @@ TEST(ObjectSpring, TheBallsSpringIsItsMassAlongTheRadiusAndLessAcross) {
   // Damping of the grab point's velocity, critical: -2 w m v along the radius.
   pull.target = grab;
   motion.linear_velocity = 0.1 * u;
-  EXPECT_LT((pull_force(pull, task, motion, kDt, params) + 2 * w * m * 0.1 * u).norm(), 1e-12);
+  EXPECT_LT((pull_force(pull, object, motion, kDt, params) + 2 * w * m * 0.1 * u).norm(), 1e-12);
   // Spin moves the grab point too, across the radius: w x o.
   motion.linear_velocity.setZero();
   motion.angular_velocity = Vector3d(0, 0, 2.0);
   const Vector3d v = motion.angular_velocity.cross(r * u);
-  EXPECT_LT((pull_force(pull, task, motion, kDt, params) + 2 * w * m / 3.5 * v).norm(), 1e-12);
+  EXPECT_LT((pull_force(pull, object, motion, kDt, params) + 2 * w * m / 3.5 * v).norm(), 1e-12);
   // Long steps lower omega to keep the explicit step stable.
   motion.angular_velocity.setZero();
   pull.target = grab + 0.01 * u;
   const double slow = params.max_omega_dt / 0.05;
-  EXPECT_LT((pull_force(pull, task, motion, 0.05, params) - m * slow * slow * 0.01 * u).norm(),
+  EXPECT_LT((pull_force(pull, object, motion, 0.05, params) - m * slow * slow * 0.01 * u).norm(),
             1e-12);
 }
 
 TEST(ObjectSpring, TheKnobsSpringTurnsItAndCarriesTheHingeFriction) {
-  const TaskConfig task = knob_task();
-  const double m = task.object_mass, r = task.object_radius;
+  const PullObject object = knob_object();
+  const double m = object.mass, r = object.radius;
   const SpringParams params;
   const double w = params.omega;
   ObjectMotion motion;
@@ -182,13 +181,13 @@ TEST(ObjectSpring, TheKnobsSpringTurnsItAndCarriesTheHingeFriction) {
   const Vector3d grab = pull.grab_point(motion.pose);
   const auto force = [&](const Vector3d& stretch) {
     pull.target = grab + stretch;
-    return pull_force(pull, task, motion, kDt, params);
+    return pull_force(pull, object, motion, kDt, params);
   };
   // Along the tangent: the inertia about the hinge over the lever squared, I = m r^2 / 2, plus
   // the friction torque over the lever ramping in with the stretch.
   const double s = 0.004;
   const Vector3d expected =
-      (0.5 * m * w * w * s + task.hinge_friction_torque / r * std::tanh(s / params.friction_ramp)) *
+      (0.5 * m * w * w * s + object.friction_torque / r * std::tanh(s / params.friction_ramp)) *
       tangent;
   EXPECT_LT((force(s * tangent) - expected).norm(), 1e-12);
   EXPECT_LT((force(-s * tangent) + expected).norm(), 1e-12);
@@ -197,36 +196,36 @@ TEST(ObjectSpring, TheKnobsSpringTurnsItAndCarriesTheHingeFriction) {
   EXPECT_LT(force(0.01 * axis).norm(), 1e-12);
   // The feed-forward never exceeds the friction: with no stretch nothing at all.
   EXPECT_LT(force(Vector3d::Zero()).norm(), 1e-12);
-  EXPECT_LT(force(1e-4 * tangent).norm() * r, task.hinge_friction_torque);
+  EXPECT_LT(force(1e-4 * tangent).norm() * r, object.friction_torque);
   // Damping the rim's speed: -2 w (I / r^2) v.
   pull.target = grab;
   motion.angular_velocity = 3.0 * axis;
   EXPECT_LT(
-      (pull_force(pull, task, motion, kDt, params) + 2 * w * 0.5 * m * 3.0 * r * tangent).norm(),
+      (pull_force(pull, object, motion, kDt, params) + 2 * w * 0.5 * m * 3.0 * r * tangent).norm(),
       1e-12);
 }
 
 TEST(ObjectSpring, TheForceIsClampedKeepingItsDirection) {
-  for (const TaskConfig& task : {ball_task(), knob_task()}) {
+  for (const PullObject& object : {ball_object(), knob_object()}) {
     SpringParams params;
     ObjectMotion motion;
     motion.pose = pose_at(Vector3d(0, 0, 0.2));
     ObjectPull pull;
-    pull.local_point = Vector3d(task.object_radius, 0, 0);
+    pull.local_point = Vector3d(object.radius, 0, 0);
     const Vector3d grab = pull.grab_point(motion.pose);
     const Vector3d tangent = motion.pose.linear().col(1);
     pull.target = grab + 0.01 * tangent;
-    const Vector3d small = pull_force(pull, task, motion, kDt, params);
-    ASSERT_LT(small.norm(), params.max_acceleration * task.object_mass);
+    const Vector3d small = pull_force(pull, object, motion, kDt, params);
+    ASSERT_LT(small.norm(), params.max_acceleration * object.mass);
     pull.target = grab + 5.0 * tangent;  // a cursor dragged far off
-    const Vector3d big = pull_force(pull, task, motion, kDt, params);
-    EXPECT_NEAR(big.norm(), params.max_acceleration * task.object_mass, 1e-9);
+    const Vector3d big = pull_force(pull, object, motion, kDt, params);
+    EXPECT_NEAR(big.norm(), params.max_acceleration * object.mass, 1e-9);
     EXPECT_NEAR(big.normalized().dot(tangent), 1, 1e-9);
     // The knob's lever is floored near the axis, so its force stays bounded there too.
     pull.local_point = Vector3d(1e-6, 0, 0);
     pull.target = pull.grab_point(motion.pose) + 0.01 * tangent;
-    EXPECT_LE(pull_force(pull, task, motion, kDt, params).norm(),
-              params.max_acceleration * task.object_mass + 1e-9);
+    EXPECT_LE(pull_force(pull, object, motion, kDt, params).norm(),
+              params.max_acceleration * object.mass + 1e-9);
   }
 }
 
@@ -304,7 +303,7 @@ TEST_F(PullSession, OnlyAVisibleObjectIsGrabbedAndResetLetsGo) {
   // From under the palm the ball is behind the hand.
   const Vector3d below = centre() - Vector3d(0, 0, 0.3);
   const Ray up{below, (centre() - below).normalized()};
-  ASSERT_TRUE(intersect_object(up, session_->assets().task->config(),
+  ASSERT_TRUE(intersect_object(up, pull_object(*session_->assets().task),
                                session_->episode().sim().object_pose()));
   EXPECT_FALSE(session_->begin_pull(up));
   // Reset ends a pull.

@@ -148,7 +148,7 @@ void phase_section(const Session& s) {
   const Episode& ep = s.episode();
   const ControllerState& c = ep.controller();
   const ControllerParams& params = ep.controller_params();
-  const TaskConfig& task = s.assets().task->config();
+  const Task& task = *s.assets().task;
   const ImVec4 pc = phase_color(c.phase);
   ImGui::TextColored(pc, "%s", phase_name(c.phase));
   ImGui::SameLine(84);
@@ -171,12 +171,11 @@ void phase_section(const Session& s) {
   ImGui::Text("cycles: %d", c.cycles);
   if (c.holding) {
     ImGui::TextColored(kOkColor, "holding at goal");
-  } else if (s.assets().task->goal_kind() == GoalKind::kAngle) {
-    ImGui::TextColored(kDim, "holds within %.1f deg of the goal",
-                       task.goal_tolerance_rotation * kDeg);
-  } else {
+  } else if (const AngleGoalSpec* angle = task.angle_goal()) {
+    ImGui::TextColored(kDim, "holds within %.1f deg of the goal", angle->tolerance * kDeg);
+  } else if (const PoseGoalSpec* pose = task.pose_goal()) {
     ImGui::TextColored(kDim, "holds within %.0f deg and %.1f mm of the goal",
-                       task.goal_tolerance_rotation * kDeg, task.goal_tolerance_position * 1e3);
+                       pose->tolerance_rotation * kDeg, pose->tolerance_position * 1e3);
   }
   if (ep.stats().dropped) {
     ImGui::TextColored(kErrorColor, "object dropped at %.2f s (Backspace resets)",
@@ -339,10 +338,10 @@ void Panel::policy_chooser(Session& session, PanelRequests& req) {
 bool Panel::goal_section(Session& session) {
   Episode& ep = session.episode();
   const Task& task = *session.assets().task;
-  const TaskConfig& tc = task.config();
   const Goal& goal = ep.goal();
   const ObjectState state = ep.sim().object_state();
-  const bool angle_goal = task.goal_kind() == GoalKind::kAngle;
+  const AngleGoalSpec* angle_goal = task.angle_goal();
+  const PoseGoalSpec* pose_goal = task.pose_goal();
   // Refresh the fields from the goal unless the user is typing in one.
   if (!editing_) {
     angle_deg_ = goal.angle * kDeg;
@@ -368,7 +367,7 @@ bool Panel::goal_section(Session& session) {
     ImGui::SameLine(84);
     ImGui::Text("%.1f deg   error %.1f deg", state.angle * kDeg, err * kDeg);
     // A goal range of more than a turn (a jar lid) is easier to follow in turns.
-    if (tc.goal_angle_max - tc.goal_angle_min > 2 * M_PI + 1e-9) {
+    if (angle_goal->max - angle_goal->min > 2 * M_PI + 1e-9) {
       ImGui::SetCursorPosX(84);
       ImGui::TextColored(kDim, "goal %+.2f turns, current %+.2f turns", goal.angle / (2 * M_PI),
                          state.angle / (2 * M_PI));
@@ -411,11 +410,11 @@ bool Panel::goal_section(Session& session) {
   const bool random = ImGui::Button("Random goal (R)");
   ImGui::SameLine();
   if (angle_goal) {
-    ImGui::TextColored(kDim, "%.0f..%.0f deg; drag the marker", tc.goal_angle_min * kDeg,
-                       tc.goal_angle_max * kDeg);
-  } else {
-    ImGui::TextColored(kDim, "hand frame, max %.0f deg, %.0f mm", tc.goal_max_rotation * kDeg,
-                       tc.goal_max_offset * 1000);
+    ImGui::TextColored(kDim, "%.0f..%.0f deg; drag the marker", angle_goal->min * kDeg,
+                       angle_goal->max * kDeg);
+  } else if (pose_goal) {
+    ImGui::TextColored(kDim, "hand frame, max %.0f deg, %.0f mm", pose_goal->max_rotation * kDeg,
+                       pose_goal->max_offset * 1000);
   }
   if (!goal_message_.empty() && goal_error_) {
     ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);

@@ -162,7 +162,7 @@ void add_object(std::vector<DrawItem>& out, const Simulation& sim, const GizmoFr
   if (frame.angle_goal) {
     DrawItem dial =
         item(Shape::kCylinder,
-             model(pose, Vector3d(tc.object_radius, tc.object_radius, tc.object_height)), kDial);
+             model(pose, Vector3d(tc.object_radius, tc.object_radius, frame.object_height)), kDial);
     dial.pattern = Pattern::kDial;
     dial.color2 = kCurrent;
     out.push_back(dial);
@@ -274,12 +274,11 @@ std::vector<DrawItem> build_scene(const Episode& episode, const GoalGizmo& gizmo
 
 std::optional<Eigen::Vector3d> pick_surface(const Episode& episode, const Ray& ray) {
   const Simulation& sim = episode.sim();
-  const TaskConfig& tc = sim.task().config();
   std::optional<double> best;
   const auto keep = [&](std::optional<double> t) {
     if (t && (!best || *t < *best)) best = t;
   };
-  keep(intersect_object(ray, tc, sim.object_pose()));
+  keep(intersect_object(ray, pull_object(sim.task()), sim.object_pose()));
   keep(intersect_box(ray, sim.hand_to_world(), sim.hand().palm_half_extents));
   for (int f = 0; f < kNumFingers; ++f) {
     for (int s = 0; s < kSegmentsPerFinger; ++s) {

@@ -125,7 +125,7 @@ void Session::use_fixed_cycle() {
 
 bool Session::begin_pull(const Ray& ray) {
   const Simulation& sim = episode_->sim();
-  std::optional<ObjectPull> p = start_pull(ray, sim.task().config(), sim.object_pose());
+  std::optional<ObjectPull> p = start_pull(ray, pull_object(sim.task()), sim.object_pose());
   if (!p) return false;
   // Only what can be seen is grabbed: not through a finger or the palm in front of the object.
   const std::optional<Eigen::Vector3d> first = pick_surface(*episode_, ray);

@@ -8,19 +8,36 @@
 
 #include <ode/ode.h>
 
-#include "engine/asset_error.h"
 #include "engine/json_reader.h"
 #include "engine/tasks/rigid_body.h"
 
 namespace fg {
 
+namespace {
+
+// How far a goal may lie past its range and still be in it: the rounding of a goal that was
+// written as text and read back (rad of rotation, m of offset).
+constexpr double kGoalRotationSlack = 1e-9;
+constexpr double kGoalOffsetSlack = 1e-12;
+
+}  // namespace
+
 BallTask::BallTask(TaskConfig config) : Task(std::move(config)) {
+  require_shape("free_sphere");
   const TaskConfig& c = this->config();
-  if (c.object_kind != ObjectKind::kFreeSphere)
-    throw AssetError(c.source_file, "object.shape", "expected \"free_sphere\" for task " + c.name);
   const JsonReader root(c.document, c.source_file);
-  settings_.drop_distance = root.at("object").at("drop_distance").number_in(0.005, 1);
+  const JsonReader object = root.at("object");
+  settings_.contact.rolling = object.at("rolling_resistance").number_in(0, 0.05);
+  settings_.contact.spinning = object.at("spinning_resistance").number_in(0, 0.05);
   const JsonReader goal = root.at("goal");
+  PoseGoalSpec& range = settings_.goal;
+  range.max_rotation = goal.at("max_rotation").number_in(0, M_PI);
+  range.max_offset = goal.at("max_offset").number_in(0, 0.1);
+  settings_.position_scale = goal.at("position_scale").number_in(0.1, 1000);
+  const JsonReader controller = root.at("controller");
+  range.tolerance_rotation = controller.at("goal_tolerance_rotation").number_in(1e-6, M_PI);
+  range.tolerance_position = controller.at("goal_tolerance_position").number_in(1e-6, 0.1);
+  settings_.drop_distance = object.at("drop_distance").number_in(0.005, 1);
   const JsonReader quat = goal.at("default_quat");
   quat.expect_array_size(4);
   std::array<double, 4> q{};
@@ -34,20 +51,20 @@ BallTask::BallTask(TaskConfig config) : Task(std::move(config)) {
   std::ostringstream os;
   const double angle =
       rotation_angle_between(Eigen::Quaterniond::Identity(), settings_.default_rotation);
-  if (angle > c.goal_max_rotation + kGoalRotationSlack) {
-    os << "expected a rotation within max_rotation (" << c.goal_max_rotation << " rad), got "
+  if (angle > range.max_rotation + kGoalRotationSlack) {
+    os << "expected a rotation within max_rotation (" << range.max_rotation << " rad), got "
        << angle << " rad";
     quat.fail(os.str());
   }
-  if (settings_.default_offset.norm() > c.goal_max_offset + kGoalOffsetSlack) {
-    os << "expected an offset within max_offset (" << c.goal_max_offset << " m), got "
+  if (settings_.default_offset.norm() > range.max_offset + kGoalOffsetSlack) {
+    os << "expected an offset within max_offset (" << range.max_offset << " m), got "
        << settings_.default_offset.norm() << " m";
     goal.at("default_pos").fail(os.str());
   }
 }
 
 double BallTask::error(const ObjectState& s, const Goal& g) const {
-  return config().position_scale * position_error(s, g) + rotation_error(s, g);
+  return settings_.position_scale * position_error(s, g) + rotation_error(s, g);
 }
 
 double BallTask::rotation_error(const ObjectState& s, const Goal& g) const {
@@ -61,8 +78,8 @@ double BallTask::position_error(const ObjectState& s, const Goal& g) const {
 // Both parts must be within tolerance, as in the success test, so neither can be traded for the
 // other the way the weighted error trades them.
 double BallTask::goal_ratio(const ObjectState& s, const Goal& g) const {
-  return std::max(rotation_error(s, g) / config().goal_tolerance_rotation,
-                  position_error(s, g) / config().goal_tolerance_position);
+  return std::max(rotation_error(s, g) / settings_.goal.tolerance_rotation,
+                  position_error(s, g) / settings_.goal.tolerance_position);
 }
 
 bool BallTask::dropped(const ObjectState& s) const {
@@ -78,12 +95,12 @@ Goal BallTask::sample_goal(std::mt19937_64& rng) const {
   const double rxy = std::sqrt(std::max(0.0, 1 - z * z));
   const Eigen::Vector3d axis(rxy * std::cos(phi), rxy * std::sin(phi), z);
   g.rotation =
-      Eigen::Quaterniond(Eigen::AngleAxisd(config().goal_max_rotation * uniform01(rng), axis));
+      Eigen::Quaterniond(Eigen::AngleAxisd(settings_.goal.max_rotation * uniform01(rng), axis));
   Eigen::Vector3d p;
   do {
     p = Eigen::Vector3d(2 * uniform01(rng) - 1, 2 * uniform01(rng) - 1, 2 * uniform01(rng) - 1);
   } while (p.norm() > 1);
-  g.offset = config().goal_max_offset * p;
+  g.offset = settings_.goal.max_offset * p;
   return g;
 }
 
@@ -92,12 +109,12 @@ void BallTask::check_goal(const Goal& g) const {
   std::ostringstream os;
   if (!g.rotation.coeffs().allFinite() || !g.offset.allFinite()) {
     os << "ball goal has a non-finite component";
-  } else if (angle > config().goal_max_rotation + kGoalRotationSlack) {
+  } else if (angle > settings_.goal.max_rotation + kGoalRotationSlack) {
     os << "ball goal rotation " << angle << " rad exceeds the task's max_rotation "
-       << config().goal_max_rotation << " (" << config().source_file << ": goal)";
-  } else if (g.offset.norm() > config().goal_max_offset + kGoalOffsetSlack) {
+       << settings_.goal.max_rotation << " (" << config().source_file << ": goal)";
+  } else if (g.offset.norm() > settings_.goal.max_offset + kGoalOffsetSlack) {
     os << "ball goal offset " << g.offset.norm() << " m exceeds the task's max_offset "
-       << config().goal_max_offset << " (" << config().source_file << ": goal)";
+       << settings_.goal.max_offset << " (" << config().source_file << ": goal)";
   } else {
     return;
   }
@@ -119,7 +136,7 @@ Goal BallTask::default_goal() const {
 ObjectFeatures BallTask::policy_features(const ObjectState& s, const Goal& g) const {
   ObjectFeatures f;
   f.rotation = (s.orientation * g.rotation.conjugate()).normalized();
-  f.position = config().position_scale * (s.position - g.offset);
+  f.position = settings_.position_scale * (s.position - g.offset);
   return f;
 }
 

@@ -7,6 +7,15 @@ namespace fg {
 
 /// The ball's own fields of the task file.
 struct BallSettings {
+  /// The goal range and the controller's tolerances (goal.max_rotation, goal.max_offset,
+  /// controller.goal_tolerance_rotation and goal_tolerance_position).
+  PoseGoalSpec goal;
+  /// Metres to task-error units, so 1 cm weighs like a comparable angle (paper §4.3;
+  /// goal.position_scale).
+  double position_scale = 10.0;
+  /// The soft skin of the hand's contacts with the ball (object.rolling_resistance and
+  /// spinning_resistance).
+  ContactResistance contact;
   /// A ball farther than this from its start (m, hand frame) has left the hand
   /// (object.drop_distance).
   double drop_distance = 0.1;
@@ -38,6 +47,8 @@ class BallTask : public Task {
   std::unique_ptr<ObjectBody> build_object(const ObjectBuildContext& c) const override;
   GoalKind goal_kind() const override { return GoalKind::kPose; }
   bool can_drop() const override { return true; }
+  const PoseGoalSpec* pose_goal() const override { return &settings_.goal; }
+  ContactResistance contact_resistance() const override { return settings_.contact; }
   /// The ball's own fields of the task file.
   const BallSettings& settings() const { return settings_; }
 

@@ -6,7 +6,7 @@
 
 #include <ode/ode.h>
 
-#include "engine/asset_error.h"
+#include "engine/json_reader.h"
 #include "engine/ode_math.h"
 #include "engine/tasks/rigid_body.h"
 
@@ -51,23 +51,37 @@ std::vector<SceneryCylinder> stand_to_floor(const Eigen::Vector3d& base,
 }
 
 AngleGoalTask::AngleGoalTask(TaskConfig config) : Task(std::move(config)) {
-  if (this->config().object_kind != ObjectKind::kHingedCylinder)
-    throw AssetError(this->config().source_file, "object.shape",
-                     "expected \"hinged_cylinder\" for task " + this->config().name);
+  require_shape("hinged_cylinder");
+  const JsonReader root(this->config().document, this->config().source_file);
+  const JsonReader object = root.at("object");
+  AngleGoalSpec& s = settings_;
+  s.height = object.at("height").number_in(0.002, 0.3);
+  const JsonReader axis = object.at("hinge_axis");
+  s.axis = axis.vector3_in(-10, 10);
+  if (s.axis.norm() < kMinDirectionNorm) axis.fail("expected a non-zero vector");
+  s.axis.normalize();
+  s.friction_torque = object.at("hinge_friction_torque").number_in(0, 10);
+  const JsonReader goal = root.at("goal");
+  s.min = goal.at("angle_min").number_in(-100, 100);
+  s.max = goal.at("angle_max").number_in(-100, 100);
+  if (!(s.min < s.max)) goal.at("angle_max").fail("expected angle_max > angle_min");
+  s.default_angle = goal.at("angle_default").number_in(s.min, s.max);
+  s.tolerance = root.at("controller").at("goal_tolerance").number_in(1e-6, M_PI);
 }
 
-HingedCylinderBody::HingedCylinderBody(const ObjectBuildContext& c, const TaskConfig& config,
+HingedCylinderBody::HingedCylinderBody(const ObjectBuildContext& c, const AngleGoalTask& task,
                                        ::dxBody* carrier) {
+  const TaskConfig& config = task.config();
+  const AngleGoalSpec& hinge = task.settings();
   const Eigen::Isometry3d& H = c.hand_to_world;
   const Eigen::Vector3d position = H * config.object_position;
-  const Eigen::Vector3d axis = H.linear() * config.hinge_axis;
+  const Eigen::Vector3d axis = H.linear() * hinge.axis;
   // The cylinder's local z is the hinge axis.
   start_rotation_ =
       Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
-  geom_ = dCreateCylinder(c.space, config.object_radius, config.object_height);
+  geom_ = dCreateCylinder(c.space, config.object_radius, hinge.height);
   dMass mass;
-  dMassSetCylinderTotal(&mass, config.object_mass, kOdeAxisZ, config.object_radius,
-                        config.object_height);
+  dMassSetCylinderTotal(&mass, config.object_mass, kOdeAxisZ, config.object_radius, hinge.height);
   body_ = create_rigid_body(c, geom_, mass, position, start_rotation_);
   hinge_ = dJointCreateHinge(c.world, nullptr);
   dJointAttach(hinge_, body_, carrier);
@@ -75,7 +89,7 @@ HingedCylinderBody::HingedCylinderBody(const ObjectBuildContext& c, const TaskCo
   dJointSetHingeAxis(hinge_, axis.x(), axis.y(), axis.z());
   // A velocity motor with zero target and bounded torque acts as dry hinge friction.
   dJointSetHingeParam(hinge_, dParamVel, 0);
-  set_friction_torque(config.hinge_friction_torque);
+  set_friction_torque(hinge.friction_torque);
 }
 
 void HingedCylinderBody::after_step() {
@@ -106,31 +120,29 @@ double AngleGoalTask::rotation_error(const ObjectState& s, const Goal& g) const 
 double AngleGoalTask::position_error(const ObjectState&, const Goal&) const { return 0; }
 
 double AngleGoalTask::goal_ratio(const ObjectState& s, const Goal& g) const {
-  return error(s, g) / config().goal_tolerance_rotation;
+  return error(s, g) / settings_.tolerance;
 }
 
 bool AngleGoalTask::dropped(const ObjectState&) const { return false; }
 
 Goal AngleGoalTask::sample_goal(std::mt19937_64& rng) const {
   Goal g;
-  g.angle = config().goal_angle_min +
-            (config().goal_angle_max - config().goal_angle_min) * uniform01(rng);
+  g.angle = settings_.min + (settings_.max - settings_.min) * uniform01(rng);
   return g;
 }
 
 void AngleGoalTask::check_goal(const Goal& g) const {
-  if (!std::isfinite(g.angle) || g.angle < config().goal_angle_min ||
-      g.angle > config().goal_angle_max) {
+  if (!std::isfinite(g.angle) || g.angle < settings_.min || g.angle > settings_.max) {
     std::ostringstream os;
-    os << name() << " goal angle " << g.angle << " rad is outside [" << config().goal_angle_min
-       << ", " << config().goal_angle_max << "] (" << config().source_file << ": goal)";
+    os << name() << " goal angle " << g.angle << " rad is outside [" << settings_.min << ", "
+       << settings_.max << "] (" << config().source_file << ": goal)";
     throw std::invalid_argument(os.str());
   }
 }
 
 Goal AngleGoalTask::default_goal() const {
   Goal g;
-  g.angle = config().goal_angle_default;
+  g.angle = settings_.default_angle;
   return g;
 }
 

@@ -6,12 +6,14 @@
 
 namespace fg {
 
+class AngleGoalTask;
+
 /// A cylinder on a hinge, built into one simulation. The hinge is attached to the world, or to
 /// a carrier body (a jar's thread) that the subclass moves.
 class HingedCylinderBody : public ObjectBody {
  public:
-  /// Builds the cylinder of `config` at its start, on a hinge to `carrier` (nullptr: the world).
-  HingedCylinderBody(const ObjectBuildContext& c, const TaskConfig& config, ::dxBody* carrier);
+  /// Builds the cylinder of `task` at its start, on a hinge to `carrier` (nullptr: the world).
+  HingedCylinderBody(const ObjectBuildContext& c, const AngleGoalTask& task, ::dxBody* carrier);
 
   ::dxBody* body() const override { return body_; }
   ::dxGeom* geom() const override { return geom_; }
@@ -50,7 +52,8 @@ std::vector<SceneryCylinder> stand_to_floor(const Eigen::Vector3d& base,
 /// §5.1), goals uniform in the file's [angle_min, angle_max], nothing to drop.
 class AngleGoalTask : public Task {
  public:
-  /// Throws AssetError naming `object.shape` unless the object is a hinged cylinder.
+  /// Reads the hinge and the angle goal; throws AssetError naming `object.shape` unless the
+  /// object is a hinged cylinder, or naming the field that is out of range.
   explicit AngleGoalTask(TaskConfig config);
   double error(const ObjectState& s, const Goal& g) const override;
   double rotation_error(const ObjectState& s, const Goal& g) const override;
@@ -65,6 +68,12 @@ class AngleGoalTask : public Task {
   ObjectFeatures policy_features(const ObjectState& s, const Goal& g) const override;
   GoalKind goal_kind() const override { return GoalKind::kAngle; }
   bool can_drop() const override { return false; }
+  const AngleGoalSpec* angle_goal() const override { return &settings_; }
+  /// The hinge and the angle goal, as the task file gives them.
+  const AngleGoalSpec& settings() const { return settings_; }
+
+ private:
+  AngleGoalSpec settings_;
 };
 
 }  // namespace fg

@@ -19,10 +19,10 @@ constexpr double kMinSeatDepth = 0.01;
 class JarBody : public HingedCylinderBody {
  public:
   JarBody(const ObjectBuildContext& c, const JarTask& task)
-      : HingedCylinderBody(c, task.config(), make_carrier(c, task.config())),
+      : HingedCylinderBody(c, task, make_carrier(c, task.config())),
         task_(task),
         start_(c.hand_to_world * task.config().object_position),
-        axis_(c.hand_to_world.linear() * task.config().hinge_axis) {
+        axis_(c.hand_to_world.linear() * task.settings().axis) {
     carrier_ = dJointGetBody(hinge(), 1);
     const JarThread& t = task.thread();
     // The jar's top is where the thread brings the lid's far face (away from the palm along
@@ -30,7 +30,7 @@ class JarBody : public HingedCylinderBody {
     // it can turn to (jar.h).
     const double gap = -task.travel(t.seat_angle);
     const Eigen::Vector3d centre =
-        start_ - axis_ * (task.config().object_height / 2 + gap + t.jar_height / 2);
+        start_ - axis_ * (task.settings().height / 2 + gap + t.jar_height / 2);
     jar_ = dCreateCylinder(c.space, t.jar_radius, t.jar_height);
     dGeomSetPosition(jar_, centre.x(), centre.y(), centre.z());
     dMatrix3 r;
@@ -86,7 +86,7 @@ JarTask::JarTask(TaskConfig config) : AngleGoalTask(std::move(config)) {
   const JsonReader thread(this->config().document, this->config().source_file);
   const JsonReader t = thread.at("thread");
   thread_.pitch = t.at("pitch").number_in(1e-4, 0.02);
-  const double min_goal = this->config().goal_angle_min;
+  const double min_goal = settings().min;
   // Below the goal range and below the start, so the jar's top lies under the lid (JarBody).
   thread_.seat_angle = t.at("seat_angle").number_in(-200, std::min(min_goal, -kMinSeatDepth));
   thread_.seat_torque = t.at("seat_torque").number_in(0, 10);
@@ -110,8 +110,7 @@ double JarTask::travel(double angle) const { return thread_.pitch * angle / (2 *
 
 double JarTask::friction_torque(double angle) const {
   const double to_seat = std::max(0.0, angle - thread_.seat_angle);
-  return config().hinge_friction_torque +
-         thread_.seat_torque * std::exp(-to_seat / thread_.seat_width);
+  return settings().friction_torque + thread_.seat_torque * std::exp(-to_seat / thread_.seat_width);
 }
 
 }  // namespace fg

@@ -23,9 +23,10 @@ const JarTask& jar_of(const Assets& a) { return dynamic_cast<const JarTask&>(*a.
 
 // Turns the lid with a torque about its axis for `steps` steps (a tangential push at the rim),
 // then lets the thread's friction stop it.
-void turn(Simulation& sim, const TaskConfig& c, double torque, int steps) {
+void turn(Simulation& sim, const JarTask& task, double torque, int steps) {
+  const TaskConfig& c = task.config();
   const Eigen::Vector3d rim = c.object_radius * Eigen::Vector3d::UnitX();
-  const Eigen::Vector3d tangent = c.hinge_axis.cross(rim).normalized();
+  const Eigen::Vector3d tangent = task.settings().axis.cross(rim).normalized();
   for (int i = 0; i < steps; ++i) {
     sim.push_object(tangent * (torque / c.object_radius) * sim.dt(), rim);
     ASSERT_EQ(sim.step(), StepStatus::kOk);
@@ -36,7 +37,7 @@ void turn(Simulation& sim, const TaskConfig& c, double torque, int steps) {
 TEST(JarTask, TheLidTravelsThePitchPerTurn) {
   const Assets a = load_assets(kAssets, "jar");
   const JarTask& task = jar_of(a);
-  const TaskConfig& c = task.config();
+  const Eigen::Vector3d& axis = task.settings().axis;
   Episode episode(a, task.default_goal());
   Simulation& sim = episode.sim();
   // Fingers out of the way.
@@ -44,14 +45,14 @@ TEST(JarTask, TheLidTravelsThePitchPerTurn) {
   const double pitch = task.thread().pitch;
   // Loosen about 2 turns, tighten past the start, tighten more, loosen a little.
   for (const auto& [torque, steps] : {std::pair{0.04, 14}, {-0.04, 18}, {-0.04, 10}, {0.04, 8}}) {
-    turn(sim, c, torque, steps);
+    turn(sim, task, torque, steps);
     const ObjectState s = sim.object_state();
     ASSERT_GT(std::abs(s.angle), 0.5);
     // Closed form: travel = pitch * angle / (2 pi) along the hinge axis, nothing across it.
-    const double along = s.position.dot(c.hinge_axis);
+    const double along = s.position.dot(axis);
     EXPECT_NEAR(along, pitch * s.angle / (2 * M_PI), 2e-5) << "at angle " << s.angle;
     EXPECT_NEAR(task.travel(s.angle), pitch * s.angle / (2 * M_PI), 1e-15);
-    EXPECT_LT((s.position - along * c.hinge_axis).norm(), 2e-5);
+    EXPECT_LT((s.position - along * axis).norm(), 2e-5);
   }
 }
 
@@ -66,11 +67,11 @@ TEST(JarTask, TheJarIsSceneryUnderTheLid) {
   // Its axis is the lid's, and it lies on the far side of the lid from the palm.
   const Eigen::Isometry3d lid = episode.sim().object_pose();
   EXPECT_GT(std::abs(jars[0].pose.linear().col(2).dot(lid.linear().col(2))), 1 - 1e-12);
-  const Eigen::Vector3d axis = episode.sim().hand_to_world().linear() * task.config().hinge_axis;
+  const Eigen::Vector3d axis = episode.sim().hand_to_world().linear() * task.settings().axis;
   const double seat_gap = -task.travel(task.thread().seat_angle);
   EXPECT_GT(seat_gap, 0);
   EXPECT_NEAR((lid.translation() - jars[0].pose.translation()).dot(axis),
-              task.config().object_height / 2 + task.thread().jar_height / 2 + seat_gap, 1e-12);
+              task.settings().height / 2 + task.thread().jar_height / 2 + seat_gap, 1e-12);
   for (const char* other : {"knob", "ball"}) {
     const Assets b = load_assets(kAssets, other);
     EXPECT_TRUE(Episode(b, b.task->default_goal()).sim().scenery_cylinders().empty()) << other;
@@ -106,12 +107,11 @@ TEST(JarTask, TheLidNeverSinksIntoTheJar) {
   const JarTask& task = jar_of(a);
   Episode episode(a, task.default_goal());
   const SceneryCylinder jar = episode.sim().scenery_cylinders().at(0);
-  const Eigen::Vector3d axis = episode.sim().hand_to_world().linear() * task.config().hinge_axis;
+  const Eigen::Vector3d axis = episode.sim().hand_to_world().linear() * task.settings().axis;
   const Eigen::Vector3d start = episode.sim().object_pose().translation();
   const Eigen::Vector3d jar_top = jar.pose.translation() + axis * task.thread().jar_height / 2;
   const auto gap = [&](double angle) {
-    const Eigen::Vector3d face =
-        start + axis * (task.travel(angle) - task.config().object_height / 2);
+    const Eigen::Vector3d face = start + axis * (task.travel(angle) - task.settings().height / 2);
     return (face - jar_top).dot(axis);
   };
   EXPECT_NEAR(gap(task.thread().seat_angle), 0, 1e-12);
@@ -122,12 +122,12 @@ TEST(JarTask, FrictionRisesTowardTheSeat) {
   const Assets a = load_assets(kAssets, "jar");
   const JarTask& task = jar_of(a);
   const JarThread& t = task.thread();
-  const double base = task.config().hinge_friction_torque;
+  const double base = task.settings().friction_torque;
   EXPECT_DOUBLE_EQ(task.friction_torque(t.seat_angle), base + t.seat_torque);
   EXPECT_DOUBLE_EQ(task.friction_torque(t.seat_angle - 1), base + t.seat_torque);
   EXPECT_NEAR(task.friction_torque(t.seat_angle + t.seat_width), base + t.seat_torque / M_E, 1e-12);
   double last = task.friction_torque(t.seat_angle);
-  for (double angle = t.seat_angle; angle < task.config().goal_angle_max; angle += 0.25) {
+  for (double angle = t.seat_angle; angle < task.settings().max; angle += 0.25) {
     const double f = task.friction_torque(angle);
     EXPECT_LE(f, last);
     last = f;
@@ -138,8 +138,8 @@ TEST(JarTask, FrictionRisesTowardTheSeat) {
 TEST(JarTask, GoalsSpanTwoTurnsEitherWay) {
   const Assets a = load_assets(kAssets, "jar");
   EXPECT_EQ(a.task->goal_kind(), GoalKind::kAngle);
-  EXPECT_NEAR(a.task->config().goal_angle_max, 4 * M_PI, 1e-9);
-  EXPECT_NEAR(a.task->config().goal_angle_min, -4 * M_PI, 1e-9);
+  EXPECT_NEAR(a.task->angle_goal()->max, 4 * M_PI, 1e-9);
+  EXPECT_NEAR(a.task->angle_goal()->min, -4 * M_PI, 1e-9);
   Goal g;
   g.angle = 4.5 * M_PI;
   EXPECT_THROW(a.task->check_goal(g), std::invalid_argument);

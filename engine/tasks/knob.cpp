@@ -8,13 +8,14 @@ namespace {
 // the floor.
 class KnobBody : public HingedCylinderBody {
  public:
-  KnobBody(const ObjectBuildContext& c, const TaskConfig& config)
-      : HingedCylinderBody(c, config, nullptr) {
+  KnobBody(const ObjectBuildContext& c, const KnobTask& task)
+      : HingedCylinderBody(c, task, nullptr) {
+    const TaskConfig& config = task.config();
     const Eigen::Vector3d position = c.hand_to_world * config.object_position;
-    const Eigen::Vector3d axis = (c.hand_to_world.linear() * config.hinge_axis).normalized();
+    const Eigen::Vector3d axis = (c.hand_to_world.linear() * task.settings().axis).normalized();
     const Eigen::Vector3d away =
         (c.hand_to_world.translation() - position).dot(axis) > 0 ? -axis : axis;
-    stand_ = stand_to_floor(position + away * (config.object_height / 2), away,
+    stand_ = stand_to_floor(position + away * (task.settings().height / 2), away,
                             config.object_radius, c.floor_height);
   }
 
@@ -27,7 +28,7 @@ class KnobBody : public HingedCylinderBody {
 }  // namespace
 
 std::unique_ptr<ObjectBody> KnobTask::build_object(const ObjectBuildContext& c) const {
-  return std::make_unique<KnobBody>(c, config());
+  return std::make_unique<KnobBody>(c, *this);
 }
 
 }  // namespace fg

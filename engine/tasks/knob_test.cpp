@@ -27,7 +27,8 @@ TEST(KnobTask, StandsOnTheFloorUnderItsFarFace) {
   ASSERT_EQ(stand.size(), 2u);
   const Eigen::Vector3d centre = sim.object_pose().translation();
   ASSERT_LT(centre.z(), sim.hand_to_world().translation().z());  // the dial is under the palm
-  const Eigen::Vector3d face = centre - Eigen::Vector3d(0, 0, c.object_height / 2);
+  const double height = a.task->angle_goal()->height;
+  const Eigen::Vector3d face = centre - Eigen::Vector3d(0, 0, height / 2);
   const auto end = [](const SceneryCylinder& s, double side) {
     return s.pose * Eigen::Vector3d(0, 0, side * s.length / 2);
   };
