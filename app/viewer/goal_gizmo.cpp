@@ -10,7 +10,8 @@ namespace fg::viewer {
 namespace {
 
 constexpr int kRingSegments = 96;
-// Ball handles, relative to the ball's radius, and the arrow's length and pick radius (m).
+// Pose-goal handles, relative to the object's radius, and the arrow's length and pick radius
+// (m).
 constexpr double kRotationRingScale = 1.3;
 constexpr double kArrowGapScale = 1.4;
 constexpr double kArrowLength = 0.022;
@@ -97,7 +98,7 @@ GizmoFrame gizmo_frame(const Simulation& sim) {
     f.angle_min = angle->min;
     f.angle_max = angle->max;
     // The hinge turns the dial about its local z; angle 0 is the dial's local x at the start.
-    Ring& r = f.knob_ring;
+    Ring& r = f.angle_ring;
     r.axis = (f.hand_to_world.linear() * angle->axis).normalized();
     r.zero_dir =
         (f.start_rotation.col(0) - f.start_rotation.col(0).dot(r.axis) * r.axis).normalized();
@@ -110,11 +111,11 @@ GizmoFrame gizmo_frame(const Simulation& sim) {
   return f;
 }
 
-double clamp_knob_angle(const GizmoFrame& frame, double angle) {
+double clamp_goal_angle(const GizmoFrame& frame, double angle) {
   return std::clamp(angle, frame.angle_min, frame.angle_max);
 }
 
-Goal clamp_ball_goal(const GizmoFrame& frame, const Goal& goal) {
+Goal clamp_pose_goal(const GizmoFrame& frame, const Goal& goal) {
   Goal g = goal;
   const Eigen::AngleAxisd aa(goal.rotation.normalized());  // angle in [0, pi]
   g.rotation =
@@ -123,7 +124,7 @@ Goal clamp_ball_goal(const GizmoFrame& frame, const Goal& goal) {
   return g;
 }
 
-Eigen::Isometry3d GoalGizmo::ball_goal_pose(const Goal& goal) const {
+Eigen::Isometry3d GoalGizmo::ghost_pose(const Goal& goal) const {
   // Goals live in the hand frame: world rotation = H g H^T R_start (engine/simulation.cpp).
   const Eigen::Matrix3d H = frame_.hand_to_world.linear();
   Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
@@ -136,7 +137,7 @@ Eigen::Isometry3d GoalGizmo::ball_goal_pose(const Goal& goal) const {
 Ring GoalGizmo::rotation_ring(int i, const Goal& goal) const {
   const Eigen::Matrix3d H = frame_.hand_to_world.linear();
   Ring r;
-  r.centre = ball_goal_pose(goal).translation();
+  r.centre = ghost_pose(goal).translation();
   r.axis = H.col(i);
   r.zero_dir = H.col((i + 1) % 3);
   r.radius = kRotationRingScale * frame_.object_radius;
@@ -146,7 +147,7 @@ Ring GoalGizmo::rotation_ring(int i, const Goal& goal) const {
 std::array<Eigen::Vector3d, 2> GoalGizmo::move_arrow(int i, const Goal& goal) const {
   const Eigen::Vector3d axis = frame_.hand_to_world.linear().col(i);
   const Eigen::Vector3d base =
-      ball_goal_pose(goal).translation() + axis * (kArrowGapScale * frame_.object_radius);
+      ghost_pose(goal).translation() + axis * (kArrowGapScale * frame_.object_radius);
   return {base, base + axis * kArrowLength};
 }
 
@@ -155,9 +156,9 @@ GizmoHandle GoalGizmo::pick(const Ray& ray, const Goal& goal, double metres_per_
   Hit best;
   if (frame_.angle_goal) {
     // The marker wins over the ring it sits on.
-    if (const auto t = intersect_sphere(ray, knob_marker(goal), kMarkerRadius + tol))
-      return GizmoHandle::kKnobMarker;
-    consider(best, GizmoHandle::kKnobRing, ring_hit(ray, frame_.knob_ring, kTubeRadius + tol));
+    if (const auto t = intersect_sphere(ray, angle_marker(goal), kMarkerRadius + tol))
+      return GizmoHandle::kAngleMarker;
+    consider(best, GizmoHandle::kAngleRing, ring_hit(ray, frame_.angle_ring, kTubeRadius + tol));
     return best.handle;
   }
   for (int i = 0; i < 3; ++i) {
@@ -177,15 +178,15 @@ bool GoalGizmo::begin_drag(const Ray& ray, const Goal& goal, double metres_per_p
   active_ = h;
   start_goal_ = goal;
   last_goal_ = goal;
-  if (h == GizmoHandle::kKnobMarker || h == GizmoHandle::kKnobRing) {
-    const Ring& ring = frame_.knob_ring;
+  if (h == GizmoHandle::kAngleMarker || h == GizmoHandle::kAngleRing) {
+    const Ring& ring = frame_.angle_ring;
     const auto p = on_ring_plane(ray, ring);
     last_angle_ = p ? ring.angle_of(*p) : goal.angle;
     turned_ = goal.angle;
-    if (h == GizmoHandle::kKnobRing) {
+    if (h == GizmoHandle::kAngleRing) {
       // Jump to the clicked angle, taking the turn nearest to the current goal.
       turned_ =
-          clamp_knob_angle(frame_, goal.angle + std::remainder(last_angle_ - goal.angle, 2 * M_PI));
+          clamp_goal_angle(frame_, goal.angle + std::remainder(last_angle_ - goal.angle, 2 * M_PI));
       last_goal_.angle = turned_;
     }
   } else if (is_rotate(h)) {
@@ -194,7 +195,7 @@ bool GoalGizmo::begin_drag(const Ray& ray, const Goal& goal, double metres_per_p
     last_angle_ = p ? ring.angle_of(*p) : 0;
     turned_ = 0;
   } else {
-    drag_origin_ = ball_goal_pose(goal).translation();
+    drag_origin_ = ghost_pose(goal).translation();
     start_u_ = closest_on_line(ray, drag_origin_, frame_.hand_to_world.linear().col(axis_of(h)));
   }
   return true;
@@ -203,16 +204,16 @@ bool GoalGizmo::begin_drag(const Ray& ray, const Goal& goal, double metres_per_p
 Goal GoalGizmo::drag_to(const Ray& ray) {
   if (active_ == GizmoHandle::kNone) return last_goal_;
   Goal g = start_goal_;
-  if (active_ == GizmoHandle::kKnobMarker || active_ == GizmoHandle::kKnobRing) {
-    const auto p = on_ring_plane(ray, frame_.knob_ring);
+  if (active_ == GizmoHandle::kAngleMarker || active_ == GizmoHandle::kAngleRing) {
+    const auto p = on_ring_plane(ray, frame_.angle_ring);
     if (!p) return last_goal_;
-    const double a = frame_.knob_ring.angle_of(*p);
+    const double a = frame_.angle_ring.angle_of(*p);
     // Unwrap: add the short way round since the last position, so a drag can pass ±pi. The
     // cursor's angle is tracked unclamped, so after pushing past a stop the marker stays at the
     // stop and follows again once the cursor comes back.
     turned_ += std::remainder(a - last_angle_, 2 * M_PI);
     last_angle_ = a;
-    g.angle = clamp_knob_angle(frame_, turned_);
+    g.angle = clamp_goal_angle(frame_, turned_);
   } else if (is_rotate(active_)) {
     const int i = axis_of(active_);
     // The ring stays where the drag began (its centre is the goal position, unchanged here).
@@ -225,7 +226,7 @@ Goal GoalGizmo::drag_to(const Ray& ray) {
     // A world turn about hand axis i is a hand-frame turn about e_i applied after the goal.
     g.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(turned_, Eigen::Vector3d::Unit(i))) *
                  start_goal_.rotation;
-    g = clamp_ball_goal(frame_, g);
+    g = clamp_pose_goal(frame_, g);
   } else if (is_move(active_)) {
     const int i = axis_of(active_);
     const Eigen::Vector3d axis = frame_.hand_to_world.linear().col(i);
@@ -233,7 +234,7 @@ Goal GoalGizmo::drag_to(const Ray& ray) {
     if (std::abs(ray.direction.dot(axis)) > 1 - kGrazingCos * kGrazingCos) return last_goal_;
     const double u = closest_on_line(ray, drag_origin_, axis);
     g.offset = start_goal_.offset + Eigen::Vector3d::Unit(i) * (u - start_u_);
-    g = clamp_ball_goal(frame_, g);
+    g = clamp_pose_goal(frame_, g);
   }
   last_goal_ = g;
   return g;

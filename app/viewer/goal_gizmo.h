@@ -1,9 +1,10 @@
 #pragma once
 // Goal gizmos (paper Fig. 4: desired in yellow, current in red) as pure geometry: where the
 // handles are for a goal, which handle a pick ray hits, and the goal a drag produces. No GL,
-// so the input mapping is unit-tested without a window. Knob: a marker on a ring around the
-// dial's axis. Ball: a ghost ball at the goal with one rotation ring and one translation arrow
-// per hand-frame axis. Dragged goals are clamped into the task's goal range.
+// so the input mapping is unit-tested without a window. An angle goal (the knob, the jar): a
+// marker on a ring around the dial's axis. A pose goal (the ball): a ghost of the object at the
+// goal with one rotation ring and one translation arrow per hand-frame axis. Dragged goals are
+// clamped into the task's goal range.
 
 #include <array>
 
@@ -31,8 +32,8 @@ struct Ring {
 /// What a gizmo handle is.
 enum class GizmoHandle {
   kNone,
-  kKnobMarker,
-  kKnobRing,
+  kAngleMarker,
+  kAngleRing,
   kRotate0,
   kRotate1,
   kRotate2,
@@ -46,7 +47,7 @@ struct GizmoFrame {
   /// The task's goal is an angle about the object's axis (a ring), else a pose (rings and
   /// arrows); see GoalKind.
   bool angle_goal = true;
-  /// Hand frame in the world; ball rings and arrows follow its axes.
+  /// Hand frame in the world; a pose goal's rings and arrows follow its axes.
   Eigen::Isometry3d hand_to_world = Eigen::Isometry3d::Identity();
   /// Object at its start: position and rotation (cylinder: local z is the axis).
   Eigen::Vector3d start_position = Eigen::Vector3d::Zero();
@@ -56,17 +57,17 @@ struct GizmoFrame {
   /// Goal range of the task.
   double angle_min = -M_PI, angle_max = M_PI;
   double max_rotation = M_PI / 2, max_offset = 0.01;
-  /// Knob: the ring the goal marker slides on.
-  Ring knob_ring;
+  /// Angle goal: the ring the goal marker slides on.
+  Ring angle_ring;
 };
 
 /// The gizmo frame of a simulation's task, from its initial state.
 GizmoFrame gizmo_frame(const Simulation& sim);
 
-/// Knob goal angle clamped into the task's range.
-double clamp_knob_angle(const GizmoFrame& frame, double angle);
-/// Ball goal with rotation and offset scaled back into the task's range.
-Goal clamp_ball_goal(const GizmoFrame& frame, const Goal& goal);
+/// Angle goal clamped into the task's range.
+double clamp_goal_angle(const GizmoFrame& frame, double angle);
+/// Pose goal with rotation and offset scaled back into the task's range.
+Goal clamp_pose_goal(const GizmoFrame& frame, const Goal& goal);
 
 /// Handles of a goal and the drag that edits it.
 class GoalGizmo {
@@ -82,21 +83,22 @@ class GoalGizmo {
   /// The task's fixed frame.
   const GizmoFrame& frame() const { return frame_; }
 
-  /// Knob: where the goal marker is (on the ring).
-  Eigen::Vector3d knob_marker(const Goal& goal) const {
-    return frame_.knob_ring.point_at(goal.angle);
+  /// Angle goal: where the goal marker is (on the ring).
+  Eigen::Vector3d angle_marker(const Goal& goal) const {
+    return frame_.angle_ring.point_at(goal.angle);
   }
-  /// Ball: world pose of the ghost ball at the goal (rotation applied to the start orientation).
-  Eigen::Isometry3d ball_goal_pose(const Goal& goal) const;
-  /// Ball: rotation ring i (about hand axis i) around the ghost ball.
+  /// Pose goal: world pose of the ghost object at the goal (rotation applied to the start
+  /// orientation).
+  Eigen::Isometry3d ghost_pose(const Goal& goal) const;
+  /// Pose goal: rotation ring i (about hand axis i) around the ghost.
   Ring rotation_ring(int i, const Goal& goal) const;
-  /// Ball: translation arrow i (along hand axis i) from its base to its tip.
+  /// Pose goal: translation arrow i (along hand axis i) from its base to its tip.
   std::array<Eigen::Vector3d, 2> move_arrow(int i, const Goal& goal) const;
 
   /// The handle the ray hits first; `metres_per_pixel` at the gizmo turns kPickPixels into metres.
   GizmoHandle pick(const Ray& ray, const Goal& goal, double metres_per_pixel) const;
 
-  /// Starts dragging the picked handle; false when the ray hits none. A click on the knob
+  /// Starts dragging the picked handle; false when the ray hits none. A click on the angle
   /// ring away from the marker moves the goal there.
   bool begin_drag(const Ray& ray, const Goal& goal, double metres_per_pixel);
   /// The goal for the cursor's current ray (clamped); the goal at the start when the ray

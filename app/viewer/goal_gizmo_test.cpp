@@ -16,10 +16,10 @@ GizmoFrame knob_frame() {
   GizmoFrame f;
   f.angle_goal = true;
   f.start_position = Eigen::Vector3d(0, 0, 0.2);
-  f.knob_ring.centre = Eigen::Vector3d(0, 0, 0.19);
-  f.knob_ring.axis = Eigen::Vector3d::UnitZ();
-  f.knob_ring.zero_dir = Eigen::Vector3d::UnitX();
-  f.knob_ring.radius = 0.045;
+  f.angle_ring.centre = Eigen::Vector3d(0, 0, 0.19);
+  f.angle_ring.axis = Eigen::Vector3d::UnitZ();
+  f.angle_ring.zero_dir = Eigen::Vector3d::UnitX();
+  f.angle_ring.radius = 0.045;
   return f;
 }
 
@@ -44,33 +44,34 @@ TEST(KnobGizmo, RayThroughTheMarkerPixelHitsTheMarker) {
   const OrbitCamera cam = camera_above(Eigen::Vector3d(0, 0, 0.19));
   Goal goal;
   goal.angle = 1.0;
-  const double mpp = cam.metres_per_pixel(g.frame().knob_ring.centre, kH);
-  EXPECT_EQ(g.pick(ray_at(cam, pixel_of(cam, g.knob_marker(goal))), goal, mpp),
-            GizmoHandle::kKnobMarker);
+  const double mpp = cam.metres_per_pixel(g.frame().angle_ring.centre, kH);
+  EXPECT_EQ(g.pick(ray_at(cam, pixel_of(cam, g.angle_marker(goal))), goal, mpp),
+            GizmoHandle::kAngleMarker);
   // Elsewhere on the ring: the ring; far from it: nothing.
-  EXPECT_EQ(g.pick(ray_at(cam, pixel_of(cam, g.frame().knob_ring.point_at(-2.0))), goal, mpp),
-            GizmoHandle::kKnobRing);
+  EXPECT_EQ(g.pick(ray_at(cam, pixel_of(cam, g.frame().angle_ring.point_at(-2.0))), goal, mpp),
+            GizmoHandle::kAngleRing);
   EXPECT_EQ(g.pick(ray_at(cam, Eigen::Vector2d(5, 5)), goal, mpp), GizmoHandle::kNone);
-  EXPECT_EQ(g.pick(ray_at(cam, pixel_of(cam, g.frame().knob_ring.centre)), goal, mpp),
+  EXPECT_EQ(g.pick(ray_at(cam, pixel_of(cam, g.frame().angle_ring.centre)), goal, mpp),
             GizmoHandle::kNone);
 }
 
 TEST(KnobGizmo, DraggingTheMarkerByThirtyDegreesTurnsTheGoalByThirty) {
   GoalGizmo g(knob_frame());
   const OrbitCamera cam = camera_above(Eigen::Vector3d(0, 0, 0.19));
-  const double mpp = cam.metres_per_pixel(g.frame().knob_ring.centre, kH);
+  const double mpp = cam.metres_per_pixel(g.frame().angle_ring.centre, kH);
   Goal goal;
   goal.angle = 0.5;
-  ASSERT_TRUE(g.begin_drag(ray_at(cam, pixel_of(cam, g.knob_marker(goal))), goal, mpp));
-  EXPECT_EQ(g.active(), GizmoHandle::kKnobMarker);
+  ASSERT_TRUE(g.begin_drag(ray_at(cam, pixel_of(cam, g.angle_marker(goal))), goal, mpp));
+  EXPECT_EQ(g.active(), GizmoHandle::kAngleMarker);
   // Move in steps, like a mouse does, to +30 degrees.
   Goal now = goal;
   for (int k = 1; k <= 10; ++k) {
-    now = g.drag_to(ray_at(cam, pixel_of(cam, g.frame().knob_ring.point_at(0.5 + 3.0 * k * kDeg))));
+    now =
+        g.drag_to(ray_at(cam, pixel_of(cam, g.frame().angle_ring.point_at(0.5 + 3.0 * k * kDeg))));
   }
   EXPECT_NEAR(now.angle, 0.5 + 30 * kDeg, 1e-6);
   // And back by 50 degrees.
-  now = g.drag_to(ray_at(cam, pixel_of(cam, g.frame().knob_ring.point_at(0.5 - 20 * kDeg))));
+  now = g.drag_to(ray_at(cam, pixel_of(cam, g.frame().angle_ring.point_at(0.5 - 20 * kDeg))));
   EXPECT_NEAR(now.angle, 0.5 - 20 * kDeg, 1e-6);
   g.end_drag();
   EXPECT_EQ(g.active(), GizmoHandle::kNone);
@@ -79,27 +80,28 @@ TEST(KnobGizmo, DraggingTheMarkerByThirtyDegreesTurnsTheGoalByThirty) {
 TEST(KnobGizmo, DragPastTheRangeIsClampedAndUnwrapsAcrossPi) {
   GoalGizmo g(knob_frame());
   const OrbitCamera cam = camera_above(Eigen::Vector3d(0, 0, 0.19));
-  const double mpp = cam.metres_per_pixel(g.frame().knob_ring.centre, kH);
+  const double mpp = cam.metres_per_pixel(g.frame().angle_ring.centre, kH);
   Goal goal;
   goal.angle = 170 * kDeg;
-  ASSERT_TRUE(g.begin_drag(ray_at(cam, pixel_of(cam, g.knob_marker(goal))), goal, mpp));
+  ASSERT_TRUE(g.begin_drag(ray_at(cam, pixel_of(cam, g.angle_marker(goal))), goal, mpp));
   Goal now = goal;
   for (int k = 1; k <= 8; ++k)
-    now = g.drag_to(ray_at(cam, pixel_of(cam, g.frame().knob_ring.point_at((170 + 5 * k) * kDeg))));
+    now =
+        g.drag_to(ray_at(cam, pixel_of(cam, g.frame().angle_ring.point_at((170 + 5 * k) * kDeg))));
   EXPECT_DOUBLE_EQ(now.angle, M_PI);  // clamped at the task's maximum, not wrapped to -pi
-  now = g.drag_to(ray_at(cam, pixel_of(cam, g.frame().knob_ring.point_at(160 * kDeg))));
+  now = g.drag_to(ray_at(cam, pixel_of(cam, g.frame().angle_ring.point_at(160 * kDeg))));
   EXPECT_NEAR(now.angle, 160 * kDeg, 1e-6);
 }
 
 TEST(KnobGizmo, ClickOnTheRingMovesTheGoalThere) {
   GoalGizmo g(knob_frame());
   const OrbitCamera cam = camera_above(Eigen::Vector3d(0, 0, 0.19));
-  const double mpp = cam.metres_per_pixel(g.frame().knob_ring.centre, kH);
+  const double mpp = cam.metres_per_pixel(g.frame().angle_ring.centre, kH);
   Goal goal;
   goal.angle = 0;
-  const Ray r = ray_at(cam, pixel_of(cam, g.frame().knob_ring.point_at(-100 * kDeg)));
+  const Ray r = ray_at(cam, pixel_of(cam, g.frame().angle_ring.point_at(-100 * kDeg)));
   ASSERT_TRUE(g.begin_drag(r, goal, mpp));
-  EXPECT_EQ(g.active(), GizmoHandle::kKnobRing);
+  EXPECT_EQ(g.active(), GizmoHandle::kAngleRing);
   EXPECT_NEAR(g.drag_to(r).angle, -100 * kDeg, 1e-6);
 }
 
@@ -112,14 +114,14 @@ TEST(KnobGizmo, RingAngleOfTheDialMatchesTheHingeAngle) {
   SimSnapshot s = sim.save();
   BodyState& b = s.bodies[kNumSegments];
   const Eigen::Quaterniond q0(b.quaternion[0], b.quaternion[1], b.quaternion[2], b.quaternion[3]);
-  const Eigen::Quaterniond q = Eigen::AngleAxisd(0.6, f.knob_ring.axis) * q0;
+  const Eigen::Quaterniond q = Eigen::AngleAxisd(0.6, f.angle_ring.axis) * q0;
   b.quaternion = {q.w(), q.x(), q.y(), q.z()};
   sim.restore(s);
   sim.step();
   const double angle = sim.object_state().angle;
   EXPECT_NEAR(angle, 0.6, 0.05);
-  const Eigen::Vector3d pointer = f.knob_ring.centre + sim.object_pose().linear().col(0);
-  EXPECT_NEAR(f.knob_ring.angle_of(pointer), angle, 1e-6);
+  const Eigen::Vector3d pointer = f.angle_ring.centre + sim.object_pose().linear().col(0);
+  EXPECT_NEAR(f.angle_ring.angle_of(pointer), angle, 1e-6);
 }
 
 GizmoFrame ball_frame() {
@@ -146,7 +148,7 @@ TEST(BallGizmo, ArrowDragMovesTheOffsetAlongItsAxisAndClamps) {
   EXPECT_NEAR(now.offset.y(), 0, 1e-12);
   now = g.drag_to(ray_at(cam, pixel_of(cam, mid + Eigen::Vector3d(0.03, 0, 0))));
   EXPECT_NEAR(now.offset.norm(), 0.01, 1e-12);  // max_offset
-  EXPECT_EQ(g.ball_goal_pose(now).translation(), Eigen::Vector3d(0.01, 0, 0.3));
+  EXPECT_EQ(g.ghost_pose(now).translation(), Eigen::Vector3d(0.01, 0, 0.3));
 }
 
 TEST(BallGizmo, RingDragRotatesTheGoalAboutItsAxis) {
@@ -162,7 +164,7 @@ TEST(BallGizmo, RingDragRotatesTheGoalAboutItsAxis) {
   EXPECT_NEAR(aa.angle(), 20 * kDeg, 1e-6);
   EXPECT_NEAR(aa.axis().z(), 1, 1e-6);
   // The ghost ball turned the same way in the world.
-  const Eigen::Vector3d x = g.ball_goal_pose(now).linear().col(0);
+  const Eigen::Vector3d x = g.ghost_pose(now).linear().col(0);
   EXPECT_NEAR(std::atan2(x.y(), x.x()), 20 * kDeg, 1e-6);
 }
 
@@ -171,13 +173,13 @@ TEST(BallGizmo, ClampKeepsGoalsInTheTaskRange) {
   Goal g;
   g.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(2.5, Eigen::Vector3d(1, 1, 0).normalized()));
   g.offset = Eigen::Vector3d(0.02, 0, 0);
-  const Goal c = clamp_ball_goal(f, g);
+  const Goal c = clamp_pose_goal(f, g);
   EXPECT_NEAR(Eigen::AngleAxisd(c.rotation).angle(), M_PI / 2, 1e-12);
   EXPECT_NEAR(c.offset.norm(), 0.01, 1e-15);
   // The real task accepts clamped goals.
   const Assets assets = load_assets(default_assets_dir(), "ball");
   Simulation sim(assets.hand, assets.world, *assets.task, assets.start_pose());
-  EXPECT_NO_THROW(assets.task->check_goal(clamp_ball_goal(gizmo_frame(sim), g)));
+  EXPECT_NO_THROW(assets.task->check_goal(clamp_pose_goal(gizmo_frame(sim), g)));
 }
 
 }  // namespace

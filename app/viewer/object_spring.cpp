@@ -10,11 +10,11 @@ using Eigen::Vector3d;
 
 namespace {
 
-// Knob grab points nearer the hinge than this fraction of the radius count as this far out:
-// the lever, and with it the force, stays bounded near the axis.
+// Grab points on a hinged object nearer the hinge than this fraction of the radius count as this
+// far out: the lever, and with it the force, stays bounded near the axis.
 constexpr double kMinLeverFraction = 0.25;
 
-// The knob's hinge axis in the world (the cylinder's local z).
+// A hinged object's axis in the world (the cylinder's local z).
 Vector3d hinge_axis(const Eigen::Isometry3d& pose) { return pose.linear().col(2); }
 
 }  // namespace

@@ -33,8 +33,8 @@ struct SpringParams {
   double max_omega_dt = 0.45;
   /// The force is at most this acceleration times the object's mass (m/s^2): 10 g.
   double max_acceleration = 100;
-  /// Knob: the friction feed-forward reaches 76 % of the breakaway force at this stretch along
-  /// the dial's tangent (m).
+  /// Hinged object: the friction feed-forward reaches 76 % of the breakaway force at this
+  /// stretch along the dial's tangent (m).
   double friction_ramp = 0.002;
 };
 
@@ -87,7 +87,7 @@ std::optional<ObjectPull> start_pull(const Ray& ray, const PullObject& object,
 void move_pull(ObjectPull& pull, const Ray& ray);
 
 /// The mass the point at `offset` from the object's centre feels (kg, world frame): a force f
-/// there accelerates it by the inverse of this times f (a pseudo-inverse for the knob).
+/// there accelerates it by the inverse of this times f (a pseudo-inverse on a hinge).
 Eigen::Matrix3d point_mass(const PullObject& object, const Eigen::Isometry3d& pose,
                            const Eigen::Vector3d& offset);
 

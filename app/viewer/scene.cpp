@@ -191,23 +191,23 @@ void add_gizmo(std::vector<DrawItem>& out, const Episode& episode, const GoalGiz
   const Goal& goal = episode.goal();
   const auto hot = [&](GizmoHandle h) { return st.hovered == h || st.active == h; };
   if (fr.angle_goal) {
-    const Ring& ring = fr.knob_ring;
+    const Ring& ring = fr.angle_ring;
     out.push_back(
-        gizmo_part(torus(ring, GoalGizmo::kTubeRadius, kGoal), hot(GizmoHandle::kKnobRing)));
+        gizmo_part(torus(ring, GoalGizmo::kTubeRadius, kGoal), hot(GizmoHandle::kAngleRing)));
     // Current angle (red) and goal (yellow), each a spoke from the axis to the ring.
     const Vector3d cur = ring.point_at(episode.sim().object_state().angle);
     out.push_back(gizmo_part(rod_between(ring.centre, cur, 0.0009, kCurrent), false));
     out.push_back(gizmo_part(sphere(cur, 0.0045, kCurrent), false));
-    const Vector3d g = gizmo.knob_marker(goal);
+    const Vector3d g = gizmo.angle_marker(goal);
     out.push_back(gizmo_part(rod_between(ring.centre, g, 0.0011, kGoal), false));
-    const bool h = hot(GizmoHandle::kKnobMarker);
+    const bool h = hot(GizmoHandle::kAngleMarker);
     out.push_back(gizmo_part(sphere(g, GoalGizmo::kMarkerRadius * (h ? 1.25 : 1.0), kGoal), h));
     return;
   }
   // Ghost ball at the goal (a yellow shell, clear in the middle) and two orientation triads: the
   // goal's in yellow at the goal, the ball's own in red, so the two orientations compare at a
   // glance.
-  const Eigen::Isometry3d gp = gizmo.ball_goal_pose(goal);
+  const Eigen::Isometry3d gp = gizmo.ghost_pose(goal);
   DrawItem ghost = item(Shape::kSphere, model(gp, Vector3d::Constant(1.03 * fr.object_radius)),
                         Vector4f(1.0f, 0.84f, 0.1f, 0.6f));
   ghost.pattern = Pattern::kGhost;

@@ -155,8 +155,8 @@ double App::window_height() const {
 double App::gizmo_metres_per_pixel() const {
   const GoalGizmo& g = session_->gizmo();
   const Eigen::Vector3d at = g.frame().angle_goal
-                                 ? g.frame().knob_ring.centre
-                                 : g.ball_goal_pose(session_->episode().goal()).translation();
+                                 ? g.frame().angle_ring.centre
+                                 : g.ghost_pose(session_->episode().goal()).translation();
   return camera_.metres_per_pixel(at, window_height());
 }
 
@@ -184,7 +184,8 @@ int App::run() {
   }
   std::string task = opts_.task;
   if (task.empty())
-    task = use_settings_ && is_registered(settings_.last_task) ? settings_.last_task : default_task_name();
+    task = use_settings_ && is_registered(settings_.last_task) ? settings_.last_task
+                                                               : default_task_name();
   if (!opts_.record.empty() && !program_in_path("ffmpeg")) {
     std::cerr << "fingergait: --record needs ffmpeg, which is not installed (Debian: apt-get "
                  "install ffmpeg)\n";
@@ -420,8 +421,8 @@ void App::draw_overlay(float view_w) {
   if (!settings_.toggles.goal_gizmo) return;
   const GoalGizmo& g = session_->gizmo();
   const Goal& goal = session_->episode().goal();
-  const Eigen::Vector3d at = g.frame().angle_goal ? g.knob_marker(goal)
-                                                  : g.ball_goal_pose(goal).translation() +
+  const Eigen::Vector3d at = g.frame().angle_goal ? g.angle_marker(goal)
+                                                  : g.ghost_pose(goal).translation() +
                                                         g.frame().hand_to_world.linear().col(2) *
                                                             g.frame().object_radius * 1.35;
   const auto px = camera_.project(at, view_width(), window_height());
