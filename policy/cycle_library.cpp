@@ -53,6 +53,7 @@ CycleLibraryParams load_cycle_library_params(const TaskConfig& task) {
   p.depth = static_cast<int>(l.at("depth").integer_in(1, 16));
   p.beam = static_cast<int>(l.at("beam").integer_in(1, 1024));
   p.fallback_margin = l.at("fallback_margin").number_in(-1e6, 10);
+  p.stay_ratio = l.at("stay_ratio").number_in(0, 100);
   return p;
 }
 

@@ -72,6 +72,10 @@ struct CycleLibraryParams {
   /// The predicted progress (cost now minus the best sequence's) below which choose() gives
   /// no record, so that the policy's k-NN action runs instead (-1e6: never).
   double fallback_margin = -1e6;
+  /// Where choose() gives no record and the object is within this many goal tolerances
+  /// (Task::goal_ratio), the hand keeps its pose for a cycle instead of running the k-NN's
+  /// action (policy/policy_controller.h; 0: never).
+  double stay_ratio = 0;
 };
 
 /// How `train --library` grows a library ("library" section).

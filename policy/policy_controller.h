@@ -1,7 +1,8 @@
 #pragma once
 // Policy-driven episodes: at the start of every cycle the policy maps the state to an action,
-// the recorded cycle its library chooses (policy/cycle_library.h) or the k-NN's goal-relative
-// action decoded with the basis the policy was trained with.
+// the recorded cycle its library chooses (policy/cycle_library.h), a cycle that keeps the pose
+// near the goal, or the k-NN's goal-relative action decoded with the basis the policy was
+// trained with.
 
 #include "engine/episode.h"
 #include "policy/policy_file.h"
@@ -10,7 +11,9 @@
 namespace fg {
 
 /// The stored action of `policy` for the simulation's state and goal: the recorded cycle its
-/// library chooses, or, without a library, the k-NN's action decoded.
+/// library chooses; where it chooses none, the current targets as all three poses (a cycle that
+/// stays) when the object is within the library's stay_ratio of the goal, else the k-NN's
+/// action decoded.
 GaitPoses stored_poses(const PolicyFile& policy, const HandModel& hand, const Simulation& sim,
                        const Goal& goal);
 
