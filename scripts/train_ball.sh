@@ -4,7 +4,7 @@
 # and resumable: run the script again after a stop and it continues from the last finished
 # step's output and the running step's checkpoint. About 80 min on 2 cores.
 #
-#   scripts/train_ball.sh [WORK_DIR] [THREADS]  # then: cp WORK_DIR/ball_library.{json,cycles} assets/policies/
+#   scripts/train_ball.sh [WORK_DIR] [THREADS]  # then: cp WORK_DIR/ball.json WORK_DIR/ball.cycles assets/policies/
 #
 # FINGERGAIT (the binary, default build/app/fingergait) and ASSETS (an assets folder, default
 # the shipped one) may be set in the environment.
@@ -34,5 +34,5 @@ step ball_dagger2 --aggregate "$work/ball_dagger1.json" --seed 8 --rounds 2 --te
 step ball_dagger3 --aggregate "$work/ball_dagger2.json" --seed 9 --rounds 1 --teacher-rounds 0 --goals 30
 step ball_dagger4 --aggregate "$work/ball_dagger3.json" --seed 10 --rounds 2 --teacher-rounds 0 --goals 30
 step ball_dagger5 --aggregate "$work/ball_dagger4.json" --seed 11 --rounds 2 --teacher-rounds 0 --goals 30
-step ball_library --library "$work/ball_dagger5.json" --seed 1     # the task's "library" section
-echo "ball policy: $work/ball_library.json"
+step ball --library "$work/ball_dagger5.json" --seed 1     # the task's "library" section
+echo "ball policy: $work/ball.json (with ball.cycles); ship it with: cp $work/ball.json $work/ball.cycles assets/policies/"

@@ -4,6 +4,9 @@
 
 #include <cmath>
 
+#include <algorithm>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "app/viewer/scene.h"
@@ -265,17 +268,27 @@ TEST_F(PullSession, ADragLiftsTheBallToTheTargetAndThePolicyCarriesOn) {
   const double initial = stretch();
   ASSERT_GT(initial, 0.07);
   double fastest = 0;
+  // The fingers go on cycling and knock the ball now and then (about every 0.6 s with the
+  // shipped policy, for 0.3 s each time): the stretch is sampled once no finger has touched it
+  // for 10 steps.
+  std::vector<double> untouched;
+  int last_touch = 0;
   for (int i = 0; i < 300; ++i) {
     session_->step();
     ASSERT_LE(session_->pull_force().norm(),
               SpringParams().max_acceleration * task.object_mass + 1e-9);
-    if (i >= 100)
+    if (!session_->episode().sim().contacts().empty()) last_touch = i;
+    if (i >= 100) {
       fastest = std::max(fastest, session_->episode().sim().object_state().linear_velocity.norm());
+      if (i - last_touch >= 10) untouched.push_back(stretch());
+    }
   }
-  // Out of the hand it hangs from the spring, its weight stretching it by g / omega^2 (1.6 cm,
-  // give or take the fingers still cycling and knocking it: up to 0.6 m/s with the shipped
-  // policy), and nothing blew up.
-  EXPECT_NEAR(stretch(), 9.81 / (25.0 * 25.0), 0.004);
+  // Out of the hand it hangs from the spring, its weight stretching it by g / omega^2 (1.6 cm),
+  // the knocks move it at most 1 m/s, and nothing blew up.
+  ASSERT_GE(untouched.size(), 5u);
+  std::sort(untouched.begin(), untouched.end());
+  EXPECT_NEAR(untouched.front(), 9.81 / (25.0 * 25.0), 0.004);
+  EXPECT_NEAR(untouched.back(), 9.81 / (25.0 * 25.0), 0.004);
   EXPECT_GT(centre().z() - start.z(), 0.03);
   EXPECT_LT(fastest, 1.0);
   EXPECT_EQ(session_->episode().sim().warnings().nan_resets, 0);
