@@ -17,8 +17,8 @@
 
 namespace fg {
 
-/// A goal for either task. Knob: `angle` (rad, absolute, the dial starts at 0). Ball:
-/// `rotation` from the start orientation and `offset` from the start position, hand frame.
+/// A goal of either kind (GoalKind): an `angle` (rad, absolute, the object starts at 0), or a
+/// `rotation` from the start orientation and an `offset` from the start position, hand frame.
 struct Goal {
   double angle = 0;
   Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
@@ -35,7 +35,7 @@ struct ObjectState {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   /// Orientation; the start is the identity.
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
-  /// Knob: unwrapped hinge angle (rad); ball: 0.
+  /// A hinged object's unwrapped hinge angle (rad); 0 for a free one.
   double angle = 0;
   Eigen::Vector3d linear_velocity = Eigen::Vector3d::Zero();
   Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();
@@ -97,20 +97,20 @@ class Task {
   explicit Task(TaskConfig config) : config_(std::move(config)) {}
   virtual ~Task() = default;
 
-  /// The task's name ("knob", "ball").
+  /// The task's name, as registered (engine/tasks/registry.cpp).
   const std::string& name() const { return config_.name; }
   /// The task's data.
   const TaskConfig& config() const { return config_; }
 
   /// Task error L_T >= 0 (paper §4.3); the reward is R = -L_T.
   virtual double error(const ObjectState& s, const Goal& g) const = 0;
-  /// Orientation error part (rad); knob: |angle error|.
+  /// Orientation error part (rad); for an angle goal |angle error|.
   virtual double rotation_error(const ObjectState& s, const Goal& g) const = 0;
-  /// Position error part (m); knob: 0.
+  /// Position error part (m); 0 for an angle goal.
   virtual double position_error(const ObjectState& s, const Goal& g) const = 0;
   /// Distance to the goal in units of the controller's goal tolerance: <= 1 means reached.
   virtual double goal_ratio(const ObjectState& s, const Goal& g) const = 0;
-  /// True when the object has left the hand (ball only).
+  /// True when the object has left the hand (never for a hinged object).
   virtual bool dropped(const ObjectState& s) const = 0;
   /// A goal drawn uniformly from the task's goal range.
   virtual Goal sample_goal(std::mt19937_64& rng) const = 0;

@@ -71,11 +71,12 @@ void add_view_command(CLI::App& app, std::function<int()>& action) {
                 "Print where frame time goes (physics, scene, ImGui), the worst frame and the "
                 "real-time factor on exit; runs at speed x1");
   // The same options, help and messages as `fingergait run` (app/cli/goal_options).
-  cmd->add_option("--goal", o->goal.angle, "Knob goal angle (rad, absolute; the dial starts at 0)");
+  cmd->add_option("--goal", o->goal.angle,
+                  "Angle goal (knob, jar): rad, absolute; the object starts at 0");
   cmd->add_option("--goal-quat", o->goal.quat,
-                  "Ball goal orientation w,x,y,z (hand frame, rotation from the start)");
+                  "Pose goal (ball): orientation w,x,y,z (hand frame, rotation from the start)");
   cmd->add_option("--goal-pos", o->goal.pos,
-                  "Ball goal offset x,y,z (m, hand frame, from the start position)");
+                  "Pose goal (ball): offset x,y,z (m, hand frame, from the start position)");
   cmd->add_flag("--demo", o->demo,
                 "Demo: a random goal at the start and a new one each time the current one is "
                 "held for the task's eval hold_seconds, after its eval seconds, or after a drop");
