@@ -8,36 +8,6 @@
 namespace fg {
 namespace {
 
-TEST(StoredPoses, TheKnnActsWhereTheLibraryKnowsNothingBetter) {
-  const Assets assets = load_assets(FG_ASSETS_DIR, "ball");
-  PolicyFile policy = load_policy_file(shipped_policy_path(assets), assets);
-  const Simulation sim(assets.hand, assets.world, *assets.task, assets.start_pose());
-  Goal goal = assets.task->default_goal();
-  goal.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitX()));
-
-  PolicyFile knn_only = policy;
-  knn_only.library = CycleLibrary();
-  const GaitPoses knn = stored_poses(knn_only, assets.hand, sim, goal);
-
-  // One recorded cycle from exactly this state, which turned the ball away from the goal.
-  CycleRecord away;
-  away.q = away.q_end = sim.joint_angles();
-  away.position = sim.object_state().position;
-  away.rotation = Eigen::Vector3d(-0.3, 0, 0);
-  for (JointVector& p : away.poses.pose) p = sim.joint_angles();
-  CycleLibraryParams params;
-  params.fallback_margin = 0;
-  policy.library = CycleLibrary(params);
-  policy.library.add(away);
-  const GaitPoses chosen = stored_poses(policy, assets.hand, sim, goal);
-  EXPECT_TRUE(chosen == knn);
-  EXPECT_FALSE(chosen == policy.library.record(0).poses);
-
-  params.fallback_margin = -1e6;
-  policy.library.set_params(params);
-  EXPECT_TRUE(stored_poses(policy, assets.hand, sim, goal) == policy.library.record(0).poses);
-}
-
 // A library with one record from exactly the start state, which turned the ball away from any
 // goal about +x, so that choose() abstains there.
 CycleLibrary library_that_abstains(const Simulation& sim, double stay_ratio) {
@@ -52,6 +22,28 @@ CycleLibrary library_that_abstains(const Simulation& sim, double stay_ratio) {
   CycleLibrary library(params);
   library.add(away);
   return library;
+}
+
+TEST(StoredPoses, TheKnnActsWhereTheLibraryKnowsNothingBetter) {
+  const Assets assets = load_assets(FG_ASSETS_DIR, "ball");
+  PolicyFile policy = load_policy_file(shipped_policy_path(assets), assets);
+  const Simulation sim(assets.hand, assets.world, *assets.task, assets.start_pose());
+  Goal goal = assets.task->default_goal();
+  goal.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitX()));
+
+  PolicyFile knn_only = policy;
+  knn_only.library = CycleLibrary();
+  const GaitPoses knn = stored_poses(knn_only, assets.hand, sim, goal);
+
+  policy.library = library_that_abstains(sim, 0);
+  const GaitPoses chosen = stored_poses(policy, assets.hand, sim, goal);
+  EXPECT_TRUE(chosen == knn);
+  EXPECT_FALSE(chosen == policy.library.record(0).poses);
+
+  CycleLibraryParams params = policy.library.params();
+  params.fallback_margin = -1e6;
+  policy.library.set_params(params);
+  EXPECT_TRUE(stored_poses(policy, assets.hand, sim, goal) == policy.library.record(0).poses);
 }
 
 Goal rotation_goal_about_x(const Task& task, double angle) {
