@@ -42,14 +42,14 @@ LibraryStage LibraryTrainer::run_stage(int stage, PolicyFile& policy) const {
   std::vector<Goal> goals;
   for (int i = 0; i < goal_count; ++i) goals.push_back(assets_.task->sample_goal(rng));
   const EvalParams eval = load_eval_params(assets_.task->config());
-  // The base and planner stages run the base policy's k-NN actions (the planner refines them);
-  // the rounds run the library grown so far.
   // Training episodes never stay (policy/policy_controller.h): a cycle that stays runs the
   // targets of the state it started from, which mean nothing from another state, so it is no
   // record to replay (measured: a library grown with stays did worse, README).
   CycleLibraryParams acting = policy.library.params();
   acting.stay_ratio = 0;
   policy.library.set_params(acting);
+  // The base and planner stages run the base policy's k-NN actions (the planner refines them);
+  // the rounds run the library grown so far.
   const PolicyFile& runner = stage <= 1 ? base_ : policy;
   const RefineParams refine = stage == 1 ? refine_ : RefineParams{};
   const bool sequential = stage >= 2 + params_.rounds;
