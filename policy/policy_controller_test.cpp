@@ -93,12 +93,13 @@ TEST(StoredPoses, ACycleThatStaysLeavesTheBallInPlace) {
   // Let the ball settle in the start pose first.
   for (int i = 0; i < 60; ++i) episode.step();
   const ObjectState before = episode.sim().object_state();
+  const JointVector held = episode.sim().targets();
   policy.library = library_that_abstains(episode.sim(), 1.11);
   episode.set_action_source(policy_action_source(policy, assets.hand));
   for (int i = 0; i < 1000 && episode.controller().cycles < 1; ++i) episode.step();
   ASSERT_EQ(episode.controller().cycles, 1);
-  EXPECT_TRUE(episode.current_poses() == policy.library.record(0).poses ||
-              episode.current_poses().pose[0] == episode.sim().targets());
+  // Both cycles so far stayed: the poses are the targets the hand held before, not the record's.
+  for (const JointVector& pose : episode.current_poses().pose) EXPECT_EQ(pose, held);
   const ObjectState after = episode.sim().object_state();
   EXPECT_LT((after.position - before.position).norm(), 1e-3);
   EXPECT_LT(rotation_angle_between(after.orientation, before.orientation), 0.02);
