@@ -5,10 +5,13 @@
 namespace fg {
 
 Episode::Episode(const Assets& assets, const Goal& goal)
+    : Episode(assets, goal, load_controller_params(assets.task->config())) {}
+
+Episode::Episode(const Assets& assets, const Goal& goal, const ControllerParams& controller)
     : task_(*assets.task),
       sim_(assets.hand, assets.world, *assets.task, assets.start_pose()),
       goal_(goal),
-      runner_(sim_, load_controller_params(assets.task->config())) {
+      runner_(sim_, controller) {
   task_.check_goal(goal_);
   GaitPoses hold;
   hold.pose.fill(assets.start_pose());

@@ -30,6 +30,12 @@ class Episode {
  public:
   /// Starts at the task's start state with the given goal (checked against the task's range),
   /// holding the start pose until targets or an action source are given.
+  /// The controller's settings are the task file's "controller" section.
+  Episode(const Assets& assets, const Goal& goal, const ControllerParams& controller);
+  /// As above, reading the "controller" section from the task file itself: engine/ cannot see
+  /// the typed sections the front ends load once (policy/task_sections.h depends on engine/,
+  /// not the other way), so this overload serves callers that hold only the assets (library
+  /// code, tests).
   Episode(const Assets& assets, const Goal& goal);
 
   /// Holds fixed PD targets from now on (the controller stops).
