@@ -15,6 +15,7 @@
 #include "engine/json_reader.h"
 #include "engine/snapshot.h"
 #include "policy/cycle_codec.h"
+#include "policy/task_sections.h"
 
 namespace fg {
 
@@ -120,7 +121,10 @@ std::string shipped_policy_path(const Assets& assets) {
       .string();
 }
 
-PolicyFile load_policy_or_shipped(const std::string& path, const Assets& assets) {
+namespace {
+
+// The file load_policy_or_shipped reads: `path`, or the shipped policy (which must exist).
+std::string policy_or_shipped_path(const std::string& path, const Assets& assets) {
   const std::string file = path.empty() ? shipped_policy_path(assets) : path;
   if (path.empty() && !std::filesystem::exists(file)) {
     throw AssetError(file, "",
@@ -128,7 +132,18 @@ PolicyFile load_policy_or_shipped(const std::string& path, const Assets& assets)
                          "; train one with `fingergait train --task " + assets.task->name() +
                          " --out " + file + "`");
   }
-  return load_policy_file(file, assets);
+  return file;
+}
+
+}  // namespace
+
+PolicyFile load_policy_or_shipped(const std::string& path, const Assets& assets,
+                                  const TaskSections& sections) {
+  return load_policy_file(policy_or_shipped_path(path, assets), assets, sections);
+}
+
+PolicyFile load_policy_or_shipped(const std::string& path, const Assets& assets) {
+  return load_policy_file(policy_or_shipped_path(path, assets), assets);
 }
 
 void save_policy_file(const std::string& path, const PolicyFile& p) {
@@ -183,7 +198,12 @@ void remove_policy_file(const std::string& path) {
   std::filesystem::remove(cycles_file_path(path));
 }
 
-PolicyFile load_policy_file(const std::string& path, const Assets& assets) {
+namespace {
+
+// load_policy_file; `library` scores recorded cycles, or nullptr to read the task's "library"
+// section here.
+PolicyFile load_policy(const std::string& path, const Assets& assets,
+                       const CycleLibraryParams* library) {
   const nlohmann::json doc = JsonReader::parse_file(path);
   const JsonReader root(doc, path);
   if (!root.raw().is_object()) root.fail("expected a JSON object");
@@ -237,10 +257,22 @@ PolicyFile load_policy_file(const std::string& path, const Assets& assets) {
     if (!assets.task->config().document.contains("library"))
       root.at("cycles").fail("recorded cycles need a \"library\" section in " +
                              assets.task->config().source_file);
-    p.library.set_params(load_cycle_library_params(assets.task->config()));
+    p.library.set_params(library ? *library : load_cycle_library_params(assets.task->config()));
     load_cycles(root.at("cycles"), path, p.library);
   }
   return p;
+}
+
+}  // namespace
+
+PolicyFile load_policy_file(const std::string& path, const Assets& assets,
+                            const TaskSections& sections) {
+  // Without a "library" section the task has no scoring, and load_policy refuses cycles.
+  return load_policy(path, assets, sections.library ? &*sections.library : nullptr);
+}
+
+PolicyFile load_policy_file(const std::string& path, const Assets& assets) {
+  return load_policy(path, assets, nullptr);
 }
 
 }  // namespace fg

@@ -45,9 +45,16 @@ std::string cycles_file_path(const std::string& policy_path);
 /// Removes a policy file and its cycles file, where they exist.
 void remove_policy_file(const std::string& path);
 
+struct TaskSections;
+
 /// Reads and validates a policy for `assets`: format, task, asset hash, sizes, finite numbers;
-/// a policy with recorded cycles needs the task file's "library" section.
+/// a policy with recorded cycles needs the task file's "library" section (scored by
+/// `sections.library`, the task's sections as loaded with the assets: policy/task_sections.h).
 /// Throws AssetError naming the file and what is wrong.
+PolicyFile load_policy_file(const std::string& path, const Assets& assets,
+                            const TaskSections& sections);
+/// As above, reading the "library" section from the task file (for callers that hold only the
+/// assets).
 PolicyFile load_policy_file(const std::string& path, const Assets& assets);
 
 /// The shipped policy of the task: <assets>/policies/<task>.json.
@@ -55,6 +62,8 @@ std::string shipped_policy_path(const Assets& assets);
 
 /// Loads `path`, or the task's shipped policy when `path` is empty; a missing shipped policy is
 /// an AssetError that says how to train one.
+PolicyFile load_policy_or_shipped(const std::string& path, const Assets& assets,
+                                  const TaskSections& sections);
 PolicyFile load_policy_or_shipped(const std::string& path, const Assets& assets);
 
 }  // namespace fg
