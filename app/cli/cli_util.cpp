@@ -7,7 +7,6 @@
 #include <thread>
 
 #include "engine/hand_model.h"
-#include "policy/task_sections.h"
 
 namespace fg::cli {
 
@@ -24,11 +23,11 @@ nlohmann::json to_json(const ObjectState& s) {
       {"angular_velocity", vec(s.angular_velocity)}};
 }
 
-Assets load_cli_assets(const std::string& dir, const std::string& task) {
+CliAssets load_cli_assets(const std::string& dir, const std::string& task) {
   Assets assets = load_assets(dir.empty() ? default_assets_dir() : dir, task);
   // Every section now, so a bad one fails every command at start.
-  (void)load_task_sections(assets.task->config());
-  return assets;
+  TaskSections sections = load_task_sections(assets.task->config());
+  return {std::move(assets), std::move(sections)};
 }
 
 CLI::Option* add_threads_option(CLI::App& cmd, int& threads, const std::string& help) {

@@ -12,6 +12,7 @@
 #include "engine/assets.h"
 #include "engine/contact.h"
 #include "engine/task.h"
+#include "policy/task_sections.h"
 
 namespace fg::cli {
 
@@ -20,9 +21,16 @@ nlohmann::json to_json(const ObjectState& s);
 /// JSON of one contact.
 nlohmann::json to_json(const Contact& c);
 
+/// A task's assets and the typed sections of its task file, read once as they load: what a
+/// subcommand takes its settings from (it never reads the task file's document again).
+struct CliAssets {
+  Assets assets;
+  TaskSections sections;
+};
+
 /// Assets of `task` from `dir`, or from the default assets folder when `dir` is empty, with
-/// every section of the task file checked (AssetError for the first bad one).
-Assets load_cli_assets(const std::string& dir, const std::string& task);
+/// every section of the task file read and checked (AssetError for the first bad one).
+CliAssets load_cli_assets(const std::string& dir, const std::string& task);
 
 /// Most worker threads a command accepts: far above any core count we run on, and a bound on
 /// the memory (one simulation per thread) a mistyped value can claim.

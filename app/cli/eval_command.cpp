@@ -36,14 +36,16 @@ struct EvalOptions {
 
 // Prints the outcome, or with `report_out` stores the `--json` report there instead.
 int evaluate(const EvalOptions& o, nlohmann::json* report_out = nullptr) {
-  const Assets assets = load_cli_assets(o.assets, o.task);
-  const PolicyFile policy = load_policy_or_shipped(o.policy, assets);
-  EvalParams params = load_eval_params(assets.task->config());
+  const CliAssets loaded = load_cli_assets(o.assets, o.task);
+  const Assets& assets = loaded.assets;
+  const TaskSections& sections = loaded.sections;
+  const PolicyFile policy = load_policy_or_shipped(o.policy, assets, sections);
+  EvalParams params = sections.eval;
   if (o.seconds > 0) params.seconds = o.seconds;
   params.continue_after_failure = o.keep_going;
   const bool perturbing = o.perturb || o.perturb_rate || o.perturb_impulse;
   if (perturbing) {
-    params.perturb = load_perturb_params(assets.task->config());
+    params.perturb = sections.perturb;
     if (o.perturb_rate) params.perturb.rate = *o.perturb_rate;
     if (o.perturb_impulse) params.perturb.impulse = *o.perturb_impulse;
     if (params.perturb.rate <= 0 || params.perturb.impulse <= 0)
@@ -60,7 +62,7 @@ int evaluate(const EvalOptions& o, nlohmann::json* report_out = nullptr) {
     for (int i = 0; i < o.goals; ++i) goals.push_back(assets.task->sample_goal(rng));
   }
   const int threads = resolve_threads(o.threads);
-  const RefineParams refine = resolve_refine(o.refine, assets.task->config());
+  const RefineParams refine = resolve_refine(o.refine, sections.refine);
   const auto start = std::chrono::steady_clock::now();
   const std::vector<GoalResult> results =
       o.sequential ? evaluate_sequential(assets, policy, goals, params, threads, refine)

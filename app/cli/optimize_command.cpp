@@ -42,8 +42,10 @@ nlohmann::json progress_json(const Task& task, const RolloutResult& r, const Goa
 }
 
 int optimize(const OptimizeOptions& o) {
-  const Assets assets = load_cli_assets(o.assets, o.task);
-  LearningSetup setup = make_learning_setup(assets);
+  const CliAssets loaded = load_cli_assets(o.assets, o.task);
+  const Assets& assets = loaded.assets;
+  const TaskSections& sections = loaded.sections;
+  LearningSetup setup = make_learning_setup(assets, sections);
   if (o.generations > 0) setup.optimizer.max_generations = o.generations;
   const Goal goal = o.goal.resolve(*assets.task);
   const int threads = resolve_threads(o.threads);

@@ -26,8 +26,8 @@ void add_refine_options(CLI::App& cmd, RefineOptions& options) {
       ->capture_default_str();
 }
 
-RefineParams resolve_refine(const RefineOptions& options, const TaskConfig& task) {
-  RefineParams p = load_refine_params(task);
+RefineParams resolve_refine(const RefineOptions& options, const RefineParams& task) {
+  RefineParams p = task;
   if (options.generations) p.generations = *options.generations;
   if (options.lambda) p.lambda = *options.lambda;
   if (options.sigma) p.sigma = *options.sigma;

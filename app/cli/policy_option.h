@@ -31,8 +31,9 @@ struct RefineOptions {
 /// Adds the --refine options to `cmd`, writing into `options`.
 void add_refine_options(CLI::App& cmd, RefineOptions& options);
 
-/// The task's "refine" section with the given options applied over it.
-RefineParams resolve_refine(const RefineOptions& options, const TaskConfig& task);
+/// The task's "refine" section (`task`, as loaded with the assets) with the given options
+/// applied over it.
+RefineParams resolve_refine(const RefineOptions& options, const RefineParams& task);
 
 /// {"generations", "lambda", "sigma", "rollouts_per_second", "seed"}: what a JSON report says
 /// refinement used.

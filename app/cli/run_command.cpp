@@ -76,20 +76,22 @@ void append_trace_row(std::string& out, const Episode& e) {
 }
 
 int run(const RunOptions& o) {
-  const Assets assets = load_cli_assets(o.assets, o.task);
+  const CliAssets loaded = load_cli_assets(o.assets, o.task);
+  const Assets& assets = loaded.assets;
+  const TaskSections& sections = loaded.sections;
   JointVector targets = assets.start_pose();
   if (!o.pose.empty()) targets = assets.poses.get(o.pose);
   if (!o.targets.empty()) {
     const auto v = parse_number_list(o.targets, kNumJoints, "--targets");
     for (int i = 0; i < kNumJoints; ++i) targets[i] = v[i];
   }
-  Episode episode(assets, o.goal.resolve(*assets.task, o.seed));
+  Episode episode(assets, o.goal.resolve(*assets.task, o.seed), sections.controller);
   std::optional<PolicyFile> policy;
   std::unique_ptr<PolicyDriver> driver;
   RefineParams refine;
   if (o.use_policy) {
-    policy = load_policy_or_shipped(o.policy, assets);
-    refine = resolve_refine(o.refine, assets.task->config());
+    policy = load_policy_or_shipped(o.policy, assets, sections);
+    refine = resolve_refine(o.refine, sections.refine);
     driver = std::make_unique<PolicyDriver>(assets, *policy, refine, PlannerClock::kBudgeted,
                                             resolve_threads(0));
     episode.set_action_source(driver->source());

@@ -52,20 +52,22 @@ nlohmann::json sample_json(const SoakSample& s) {
 }
 
 int run_soak(const SoakOptions& o) {
-  const Assets assets = load_cli_assets(o.assets, o.task);
-  const PolicyFile policy = load_policy_or_shipped(o.policy, assets);
+  const CliAssets loaded = load_cli_assets(o.assets, o.task);
+  const Assets& assets = loaded.assets;
+  const TaskSections& sections = loaded.sections;
+  const PolicyFile policy = load_policy_or_shipped(o.policy, assets, sections);
   if (o.seconds / o.sample_every > kMaxSamples)
     throw std::invalid_argument("--sample-every: expected at most 100000 samples over --seconds");
   SoakParams params;
   params.seconds = o.seconds;
   params.sample_every = o.sample_every;
   params.seed = o.seed;
-  params.eval = load_eval_params(assets.task->config());
-  params.eval.perturb = load_perturb_params(assets.task->config());
+  params.eval = sections.eval;
+  params.eval.perturb = sections.perturb;
   if (o.perturb_rate) params.eval.perturb.rate = *o.perturb_rate;
   if (o.perturb_impulse) params.eval.perturb.impulse = *o.perturb_impulse;
   params.eval.perturb_seed = o.seed;
-  params.refine = resolve_refine(o.refine, assets.task->config());
+  params.refine = resolve_refine(o.refine, sections.refine);
   params.threads = resolve_threads(o.threads);
 
   // On a terminal each sample is a progress line, as train and run give.

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "app/cli/cli_util.h"
+#include "engine/asset_error.h"
 #include "engine/assets.h"
 #include "engine/file_util.h"
 #include "policy/aggregation.h"
@@ -59,9 +60,15 @@ void clear_stale_temp_files(const std::string& out) {
 int aggregate(const TrainOptions& o) {
   if (cluster_size() > 1)
     throw std::invalid_argument("train --aggregate: runs in one process; start it without mpirun");
-  const Assets assets = load_cli_assets(o.assets, o.task);
-  const PolicyFile base = load_policy_file(o.aggregate, assets);
-  AggregationParams params = load_aggregation_params(assets.task->config());
+  const CliAssets loaded = load_cli_assets(o.assets, o.task);
+  const Assets& assets = loaded.assets;
+  const TaskSections& sections = loaded.sections;
+  const PolicyFile base = load_policy_file(o.aggregate, assets, sections);
+  // The error reading a missing "aggregate" section gives (policy/aggregation.cpp); the typed
+  // sections hold it only when the task file has it.
+  if (!sections.aggregation)
+    throw AssetError(assets.task->config().source_file, "aggregate", "missing required field");
+  AggregationParams params = *sections.aggregation;
   if (o.rounds > 0) params.rounds = o.rounds;
   if (o.teacher_rounds >= 0) params.teacher_rounds = o.teacher_rounds;
   if (o.goals > 0) params.goals_per_round = o.goals;
@@ -183,27 +190,29 @@ nlohmann::json stage_json(const LibraryStage& s) {
 int grow_library(const TrainOptions& o) {
   if (cluster_size() > 1)
     throw std::invalid_argument("train --library: runs in one process; start it without mpirun");
-  const Assets assets = load_cli_assets(o.assets, o.task);
+  const CliAssets loaded = load_cli_assets(o.assets, o.task);
+  const Assets& assets = loaded.assets;
+  const TaskSections& sections = loaded.sections;
   // The library grows on the base's k-NN; cycles the base may have recorded are not kept.
-  PolicyFile base = load_policy_file(o.library, assets);
+  PolicyFile base = load_policy_file(o.library, assets, sections);
   base.library = CycleLibrary();
-  const TaskConfig& task = assets.task->config();
-  if (!task.document.contains("library"))
-    throw AssetError(task.source_file, "library", "missing: train --library needs this section");
-  const LibraryTrainingParams params = load_library_training_params(task);
+  if (!sections.library)
+    throw AssetError(assets.task->config().source_file, "library",
+                     "missing: train --library needs this section");
+  const LibraryTrainingParams params = *sections.library_training;
   const int threads = resolve_threads(o.threads);
   const std::string checkpoint = o.out + ".checkpoint.json";
   const std::string log = o.out + ".library.csv";
   clear_stale_temp_files(o.out);
 
-  const RefineParams refine = load_refine_params(task);
-  const CycleLibraryParams scoring = load_cycle_library_params(task);
+  const RefineParams refine = sections.refine;
+  const CycleLibraryParams scoring = *sections.library;
   const LibraryTrainer trainer(assets, base, params, refine, threads, o.seed);
   const nlohmann::json settings = library_run_settings(o, base, params, scoring, refine);
   PolicyFile policy = trainer.start(scoring);
   std::vector<LibraryStage> stages;
   if (o.resume && std::filesystem::exists(checkpoint)) {
-    policy = load_policy_file(checkpoint, assets);
+    policy = load_policy_file(checkpoint, assets, sections);
     if (!policy.training.contains("library_run"))
       throw std::invalid_argument(checkpoint +
                                   ": is not the checkpoint of a `train --library` run; remove it "
@@ -260,9 +269,11 @@ int train(const TrainOptions& o) {
         "--aggregate (a --library run takes its rounds from the task's \"library\" section)");
   if (!o.aggregate.empty()) return aggregate(o);
   if (!o.library.empty()) return grow_library(o);
-  const Assets assets = load_cli_assets(o.assets, o.task);
-  const LearningSetup setup = make_learning_setup(assets);
-  LearningParams params = load_learning_params(assets.task->config());
+  const CliAssets loaded = load_cli_assets(o.assets, o.task);
+  const Assets& assets = loaded.assets;
+  const TaskSections& sections = loaded.sections;
+  const LearningSetup setup = make_learning_setup(assets, sections);
+  LearningParams params = sections.learning;
   if (o.generations > 0) params.generations = o.generations;
   const int threads = resolve_threads(o.threads);
   const int bootstrap = o.states > 0 ? o.states : params.bootstrap_states;
