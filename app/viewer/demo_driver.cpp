@@ -24,8 +24,7 @@ const char* demo_event_name(DemoEvent e) {
   return "-";
 }
 
-DemoDriver::DemoDriver(const Session& session)
-    : params_(load_eval_params(session.assets().task->config())) {}
+DemoDriver::DemoDriver(const Session& session) : params_(session.sections().eval) {}
 
 void DemoDriver::start(Session& session, const std::optional<Goal>& first) {
   reached_ = timed_out_ = drops_ = goals_ = 0;

@@ -19,10 +19,7 @@ namespace fs = std::filesystem;
 namespace {
 
 std::unique_ptr<Assets> load(const std::string& dir, const std::string& task) {
-  auto assets = std::make_unique<Assets>(load_assets(dir, task));
-  // Every section now, so a bad one is reported as the viewer starts or switches task.
-  (void)load_task_sections(assets->task->config());
-  return assets;
+  return std::make_unique<Assets>(load_assets(dir, task));
 }
 
 std::vector<std::string> list_policies(const std::string& assets_dir) {
@@ -41,8 +38,8 @@ std::vector<std::string> list_policies(const std::string& assets_dir) {
 
 // The cycle the optimiser starts from (the task's optimizer.initial_poses), decoded like an
 // action: what runs when no policy does.
-GaitPoses fixed_cycle_of(const Assets& assets) {
-  const LearningSetup setup = make_learning_setup(assets);
+GaitPoses fixed_cycle_of(const Assets& assets, const TaskSections& sections) {
+  const LearningSetup setup = make_learning_setup(assets, sections);
   return decode_action(setup.basis, assets.hand, setup.initial_action);
 }
 
@@ -50,9 +47,12 @@ GaitPoses fixed_cycle_of(const Assets& assets) {
 
 Session::Session(const std::string& assets_dir, const std::string& task, PlannerClock clock)
     : assets_(load(assets_dir, task)),
-      episode_(std::make_unique<Episode>(*assets_, assets_->task->default_goal())),
-      fixed_cycle_(fixed_cycle_of(*assets_)),
-      refine_params_(load_refine_params(assets_->task->config())),
+      // Every section now, so a bad one is reported as the viewer starts or switches task.
+      sections_(load_task_sections(assets_->task->config())),
+      episode_(
+          std::make_unique<Episode>(*assets_, assets_->task->default_goal(), sections_.controller)),
+      fixed_cycle_(fixed_cycle_of(*assets_, sections_)),
+      refine_params_(sections_.refine),
       clock_(clock),
       gizmo_(gizmo_frame(episode_->sim())),
       policy_files_(list_policies(assets_dir)) {
@@ -72,7 +72,7 @@ Session::Session(const std::string& assets_dir, const std::string& task, Planner
 
 bool Session::load_policy(const std::string& path) {
   try {
-    use_policy(load_policy_file(path, *assets_), path);
+    use_policy(load_policy_file(path, *assets_, sections_), path);
   } catch (const std::exception& e) {
     // AssetError for bad files; anything else (e.g. out of memory) is refused the same way.
     policy_error_ = e.what();

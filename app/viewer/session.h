@@ -17,6 +17,7 @@
 #include "policy/online_refinement.h"
 #include "policy/policy_driver.h"
 #include "policy/policy_file.h"
+#include "policy/task_sections.h"
 
 namespace fg::viewer {
 
@@ -102,6 +103,8 @@ class Session {
 
   /// The parts of the session (the episode and gizmo are edited by the app).
   const Assets& assets() const { return *assets_; }
+  /// The task file's typed sections, read once as the task loaded.
+  const TaskSections& sections() const { return sections_; }
   Episode& episode() { return *episode_; }
   const Episode& episode() const { return *episode_; }
   const GoalGizmo& gizmo() const { return gizmo_; }
@@ -119,6 +122,9 @@ class Session {
   // Episode and Simulation keep references into the assets, the policy source into the policy
   // file: all live on the heap, fixed.
   std::unique_ptr<Assets> assets_;
+  // Read with the assets (a bad section fails the session at start); the rest of the session
+  // takes its settings from here, never from the task file's document.
+  TaskSections sections_;
   std::unique_ptr<Episode> episode_;
   GaitPoses fixed_cycle_;
   std::unique_ptr<PolicyFile> policy_;

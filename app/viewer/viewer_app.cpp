@@ -194,7 +194,8 @@ int App::run() {
   // Asset and policy errors are reported before any window opens, with or without a display.
   session_ = std::make_unique<Session>(assets_dir_, task, planner_clock());
   if (opts_.use_policy) {
-    PolicyFile policy = load_policy_or_shipped(opts_.policy, session_->assets());
+    PolicyFile policy =
+        load_policy_or_shipped(opts_.policy, session_->assets(), session_->sections());
     session_->use_policy(std::move(policy), opts_.policy.empty()
                                                 ? shipped_policy_path(session_->assets())
                                                 : opts_.policy);
