@@ -232,6 +232,22 @@ TEST_F(CliTest, BadSectionIsReportedByEveryCommand) {
                         {"ball.json", "aggregate.rounds", "expected"});
 }
 
+// The task file's sections are read once as the assets load, so a bad field is reported at
+// start by a command that never uses its section: a bad "eval" field by `run` with fixed targets
+// (no evaluation), a bad "refine" field by `optimize` and `run` (no planner).
+TEST_F(CliTest, BadEvalOrRefineFieldIsReportedByACommandThatDoesNotUseIt) {
+  edit("tasks/knob.json", [](json& d) { d["eval"]["hold_seconds"] = -1; });
+  expect_one_line_error(run_on_copy(), {"knob.json", "eval.hold_seconds", "expected"});
+  expect_one_line_error(run({"run", "--assets", assets_.string(), "--task", "knob", "--pose",
+                             "power", "--seconds", "0.1", "--json"}),
+                        {"knob.json", "eval.hold_seconds", "expected"});
+  edit("tasks/ball.json", [](json& d) { d["refine"]["lambda"] = 2; });
+  expect_one_line_error(run({"optimize", "--assets", assets_.string(), "--task", "ball",
+                             "--generations", "1", "--threads", "1"}),
+                        {"ball.json", "refine.lambda", "expected"});
+  expect_one_line_error(run_on_copy("ball"), {"ball.json", "refine.lambda", "expected"});
+}
+
 TEST_F(CliTest, ThreadsBeyondTheLimitAreRefused) {
   for (const char* command : {"eval", "train", "optimize"}) {
     const Outcome r = run({command, "--task", "knob", "--threads", "100000"});
