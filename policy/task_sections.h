@@ -1,7 +1,9 @@
 #pragma once
 // Every section of a task file, read and range-checked together, so that a bad section is
 // reported by every command as it starts (not only by the command that happens to read it):
-// the CLI's and the viewer's asset loading call load_task_sections once.
+// the CLI's and the viewer's asset loading call load_task_sections once and keep the result
+// (app/cli/cli_util.h CliAssets, app/viewer/session.h Session::sections()), which is where their
+// commands take every setting from.
 
 #include <optional>
 
