@@ -14,6 +14,7 @@
 #include "policy/cluster.h"
 #include "policy/policy_controller.h"
 #include "policy/policy_driver.h"
+#include "policy/task_sections.h"
 
 namespace fg {
 
@@ -39,10 +40,15 @@ uint64_t goal_perturb_seed(const EvalParams& p, size_t goal_index) {
 
 namespace {
 
-GoalResult run_goal(const Assets& assets, const ActionSource& source, const Goal& goal,
-                    const EvalParams& p, uint64_t perturb_seed,
+// The controller section: `sections`' when given, else read from the task file.
+ControllerParams controller_of(const Assets& assets, const TaskSections* sections) {
+  return sections ? sections->controller : load_controller_params(assets.task->config());
+}
+
+GoalResult run_goal(const Assets& assets, const TaskSections* sections, const ActionSource& source,
+                    const Goal& goal, const EvalParams& p, uint64_t perturb_seed,
                     std::vector<CycleRecord>* recorded) {
-  Episode episode(assets, goal);
+  Episode episode(assets, goal, controller_of(assets, sections));
   Perturber perturber(p.perturb, perturb_seed, assets.task->config().object_radius);
   CycleRecorder recorder;
   episode.set_action_source(recorded ? recorder.tap(source) : source);
@@ -85,12 +91,11 @@ double percentile(std::vector<double> v, double q) {
   return v[std::max<size_t>(rank, 1) - 1];
 }
 
-}  // namespace
-
-std::vector<GoalResult> evaluate_goals(const Assets& assets, const PolicyFile& policy,
-                                       const std::vector<Goal>& goals, const EvalParams& params,
-                                       int threads, const RefineParams& refine,
-                                       std::vector<std::vector<CycleRecord>>* recorded) {
+// evaluate_goals; `sections` may be nullptr (then the task file is read).
+std::vector<GoalResult> evaluate(const Assets& assets, const TaskSections* sections,
+                                 const PolicyFile& policy, const std::vector<Goal>& goals,
+                                 const EvalParams& params, int threads, const RefineParams& refine,
+                                 std::vector<std::vector<CycleRecord>>* recorded) {
   std::vector<GoalResult> results(goals.size());
   if (recorded) recorded->assign(goals.size(), {});
   const auto goal_records = [recorded](size_t i) { return recorded ? &(*recorded)[i] : nullptr; };
@@ -103,9 +108,9 @@ std::vector<GoalResult> evaluate_goals(const Assets& assets, const PolicyFile& p
       // which goals ran before it.
       RefineParams goal_refine = refine;
       goal_refine.seed = refine.seed + i;
-      PolicyDriver driver(assets, policy, goal_refine, PlannerClock::kBudgeted, threads);
-      results[i] = run_goal(assets, driver.source(), goals[i], params, goal_perturb_seed(params, i),
-                            goal_records(i));
+      PolicyDriver driver(assets, sections, policy, goal_refine, PlannerClock::kBudgeted, threads);
+      results[i] = run_goal(assets, sections, driver.source(), goals[i], params,
+                            goal_perturb_seed(params, i), goal_records(i));
       results[i].planner = driver.planner()->stats();
     }
   } else {
@@ -113,8 +118,8 @@ std::vector<GoalResult> evaluate_goals(const Assets& assets, const PolicyFile& p
     std::atomic<size_t> next{first};
     auto work = [&, last = last] {
       for (size_t i; (i = next++) < last;)
-        results[i] = run_goal(assets, source, goals[i], params, goal_perturb_seed(params, i),
-                              goal_records(i));
+        results[i] = run_goal(assets, sections, source, goals[i], params,
+                              goal_perturb_seed(params, i), goal_records(i));
     };
     std::vector<std::thread> pool;
     for (int t = 1; t < threads; ++t) pool.emplace_back(work);
@@ -123,6 +128,23 @@ std::vector<GoalResult> evaluate_goals(const Assets& assets, const PolicyFile& p
   }
   cluster_exchange(results);
   return results;
+}
+
+}  // namespace
+
+std::vector<GoalResult> evaluate_goals(const Assets& assets, const TaskSections& sections,
+                                       const PolicyFile& policy, const std::vector<Goal>& goals,
+                                       const EvalParams& params, int threads,
+                                       const RefineParams& refine,
+                                       std::vector<std::vector<CycleRecord>>* recorded) {
+  return evaluate(assets, &sections, policy, goals, params, threads, refine, recorded);
+}
+
+std::vector<GoalResult> evaluate_goals(const Assets& assets, const PolicyFile& policy,
+                                       const std::vector<Goal>& goals, const EvalParams& params,
+                                       int threads, const RefineParams& refine,
+                                       std::vector<std::vector<CycleRecord>>* recorded) {
+  return evaluate(assets, nullptr, policy, goals, params, threads, refine, recorded);
 }
 
 GoalResult run_sequential_goal(Episode& episode, PolicyDriver& driver, Perturber& perturber,
@@ -178,15 +200,19 @@ GoalResult run_sequential_goal(Episode& episode, PolicyDriver& driver, Perturber
   return r;
 }
 
-std::vector<GoalResult> evaluate_sequential(const Assets& assets, const PolicyFile& policy,
-                                            const std::vector<Goal>& goals, const EvalParams& p,
-                                            int threads, const RefineParams& refine,
-                                            std::vector<std::vector<CycleRecord>>* recorded) {
+namespace {
+
+// evaluate_sequential; `sections` may be nullptr (then the task file is read).
+std::vector<GoalResult> evaluate_in_sequence(const Assets& assets, const TaskSections* sections,
+                                             const PolicyFile& policy,
+                                             const std::vector<Goal>& goals, const EvalParams& p,
+                                             int threads, const RefineParams& refine,
+                                             std::vector<std::vector<CycleRecord>>* recorded) {
   std::vector<GoalResult> results;
   if (recorded) recorded->clear();
   if (goals.empty()) return results;
-  Episode episode(assets, goals[0]);
-  PolicyDriver driver(assets, policy, refine, PlannerClock::kBudgeted, threads);
+  Episode episode(assets, goals[0], controller_of(assets, sections));
+  PolicyDriver driver(assets, sections, policy, refine, PlannerClock::kBudgeted, threads);
   CycleRecorder recorder;
   episode.set_action_source(recorded ? recorder.tap(driver.source()) : driver.source());
   // One stream of pushes over the whole sequence, as a user's hand would give them.
@@ -209,6 +235,23 @@ std::vector<GoalResult> evaluate_sequential(const Assets& assets, const PolicyFi
     put_back = results.back().dropped;
   }
   return results;
+}
+
+}  // namespace
+
+std::vector<GoalResult> evaluate_sequential(const Assets& assets, const TaskSections& sections,
+                                            const PolicyFile& policy,
+                                            const std::vector<Goal>& goals, const EvalParams& p,
+                                            int threads, const RefineParams& refine,
+                                            std::vector<std::vector<CycleRecord>>* recorded) {
+  return evaluate_in_sequence(assets, &sections, policy, goals, p, threads, refine, recorded);
+}
+
+std::vector<GoalResult> evaluate_sequential(const Assets& assets, const PolicyFile& policy,
+                                            const std::vector<Goal>& goals, const EvalParams& p,
+                                            int threads, const RefineParams& refine,
+                                            std::vector<std::vector<CycleRecord>>* recorded) {
+  return evaluate_in_sequence(assets, nullptr, policy, goals, p, threads, refine, recorded);
 }
 
 EvalSummary summarize(const std::vector<GoalResult>& results) {

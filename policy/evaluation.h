@@ -87,6 +87,14 @@ bool within_tolerance(const Task& task, const EvalParams& p, const ObjectState& 
 /// over the ranks and every rank returns all the results, the same as one process's.
 /// With `recorded`, also the cycles each goal ran and what they did, in goal order (kept out of
 /// GoalResult, which MPI ranks exchange as bytes; in an MPI job only this rank's goals have them).
+/// The episodes' controller and the planner's setup come from `sections`, the task's sections
+/// as loaded with the assets.
+std::vector<GoalResult> evaluate_goals(const Assets& assets, const TaskSections& sections,
+                                       const PolicyFile& policy, const std::vector<Goal>& goals,
+                                       const EvalParams& params, int threads,
+                                       const RefineParams& refine = {},
+                                       std::vector<std::vector<CycleRecord>>* recorded = nullptr);
+/// As above, reading the sections it needs from the task file (callers with only the assets).
 std::vector<GoalResult> evaluate_goals(const Assets& assets, const PolicyFile& policy,
                                        const std::vector<Goal>& goals, const EvalParams& params,
                                        int threads, const RefineParams& refine = {},
@@ -108,6 +116,12 @@ GoalResult run_sequential_goal(Episode& episode, PolicyDriver& driver, Perturber
 /// inside the tolerance; a goal not reached in `seconds` ends the run (unless
 /// `continue_after_failure`).
 /// With `recorded`, also each goal's cycles, as evaluate_goals.
+/// The episode's controller and the planner's setup come from `sections`, as evaluate_goals.
+std::vector<GoalResult> evaluate_sequential(
+    const Assets& assets, const TaskSections& sections, const PolicyFile& policy,
+    const std::vector<Goal>& goals, const EvalParams& params, int threads = 1,
+    const RefineParams& refine = {}, std::vector<std::vector<CycleRecord>>* recorded = nullptr);
+/// As above, reading the sections it needs from the task file (callers with only the assets).
 std::vector<GoalResult> evaluate_sequential(
     const Assets& assets, const PolicyFile& policy, const std::vector<Goal>& goals,
     const EvalParams& params, int threads = 1, const RefineParams& refine = {},

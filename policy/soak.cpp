@@ -4,16 +4,22 @@
 
 #include "engine/episode.h"
 #include "policy/policy_driver.h"
+#include "policy/task_sections.h"
 
 namespace fg {
 
-SoakReport soak(const Assets& assets, const PolicyFile& policy, const SoakParams& params,
-                const SoakMeasure& measure) {
+namespace {
+
+// soak; `sections` may be nullptr (then the task file is read).
+SoakReport run_soak(const Assets& assets, const TaskSections* sections, const PolicyFile& policy,
+                    const SoakParams& params, const SoakMeasure& measure) {
   SoakReport report;
   std::mt19937_64 rng(params.seed);
   Goal goal = assets.task->sample_goal(rng);
-  Episode episode(assets, goal);
-  PolicyDriver driver(assets, policy, params.refine, PlannerClock::kBudgeted, params.threads);
+  Episode episode(assets, goal,
+                  sections ? sections->controller : load_controller_params(assets.task->config()));
+  PolicyDriver driver(assets, sections, policy, params.refine, PlannerClock::kBudgeted,
+                      params.threads);
   episode.set_action_source(driver.source());
   Perturber perturber(params.eval.perturb, goal_perturb_seed(params.eval, 0),
                       assets.task->config().object_radius);
@@ -46,6 +52,18 @@ SoakReport soak(const Assets& assets, const PolicyFile& policy, const SoakParams
   }
   if (report.samples.back().goals != totals.goals) sample();
   return report;
+}
+
+}  // namespace
+
+SoakReport soak(const Assets& assets, const TaskSections& sections, const PolicyFile& policy,
+                const SoakParams& params, const SoakMeasure& measure) {
+  return run_soak(assets, &sections, policy, params, measure);
+}
+
+SoakReport soak(const Assets& assets, const PolicyFile& policy, const SoakParams& params,
+                const SoakMeasure& measure) {
+  return run_soak(assets, nullptr, policy, params, measure);
 }
 
 }  // namespace fg

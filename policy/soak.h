@@ -53,6 +53,11 @@ using SoakMeasure = std::function<long(const SoakSample& totals)>;
 
 /// Runs random goals of the task for `params.seconds` of simulated time. `measure` (may be
 /// empty) is called at the start, every `sample_every` simulated seconds and at the end.
+/// The episode's controller and the planner's setup come from `sections`, the task's sections
+/// as loaded with the assets.
+SoakReport soak(const Assets& assets, const TaskSections& sections, const PolicyFile& policy,
+                const SoakParams& params, const SoakMeasure& measure = nullptr);
+/// As above, reading the sections it needs from the task file (callers with only the assets).
 SoakReport soak(const Assets& assets, const PolicyFile& policy, const SoakParams& params,
                 const SoakMeasure& measure = nullptr);
 
