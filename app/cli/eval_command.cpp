@@ -65,8 +65,8 @@ int evaluate(const EvalOptions& o, nlohmann::json* report_out = nullptr) {
   const RefineParams refine = resolve_refine(o.refine, sections.refine);
   const auto start = std::chrono::steady_clock::now();
   const std::vector<GoalResult> results =
-      o.sequential ? evaluate_sequential(assets, policy, goals, params, threads, refine)
-                   : evaluate_goals(assets, policy, goals, params, threads, refine);
+      o.sequential ? evaluate_sequential(assets, sections, policy, goals, params, threads, refine)
+                   : evaluate_goals(assets, sections, policy, goals, params, threads, refine);
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const EvalSummary s = summarize(results);

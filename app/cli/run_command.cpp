@@ -92,8 +92,8 @@ int run(const RunOptions& o) {
   if (o.use_policy) {
     policy = load_policy_or_shipped(o.policy, assets, sections);
     refine = resolve_refine(o.refine, sections.refine);
-    driver = std::make_unique<PolicyDriver>(assets, *policy, refine, PlannerClock::kBudgeted,
-                                            resolve_threads(0));
+    driver = std::make_unique<PolicyDriver>(assets, sections, *policy, refine,
+                                            PlannerClock::kBudgeted, resolve_threads(0));
     episode.set_action_source(driver->source());
   } else if (!o.action.empty()) {
     const ActionFile file = load_action_file(o.action, assets.hand, assets.task->name());

@@ -74,7 +74,7 @@ int run_soak(const SoakOptions& o) {
   const bool show_progress = ::isatty(STDERR_FILENO) == 1;
   const auto start = std::chrono::steady_clock::now();
   int samples = 0;
-  const SoakReport report = soak(assets, policy, params, [&](const SoakSample& totals) {
+  const SoakReport report = soak(assets, sections, policy, params, [&](const SoakSample& totals) {
     const long rss = resident_kib();
     if (show_progress && samples++ > 0) {
       const double elapsed =

@@ -97,7 +97,7 @@ ActionSource Session::source_for(const PolicyFile& policy) {
   // The render loop never waits for the planner: it hands over what it has at each cycle
   // boundary, and one core stays with rendering and physics.
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  driver_ = std::make_unique<PolicyDriver>(*assets_, policy, refine_params_, clock_,
+  driver_ = std::make_unique<PolicyDriver>(*assets_, sections_, policy, refine_params_, clock_,
                                            std::max(1, cores - 1));
   return driver_->source();
 }
