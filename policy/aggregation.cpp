@@ -8,6 +8,7 @@
 #include "engine/file_util.h"
 #include "engine/json_reader.h"
 #include "policy/policy_state.h"
+#include "policy/task_sections.h"
 #include "policy/value_iteration.h"
 
 namespace fg {
@@ -48,9 +49,20 @@ AggregationParams load_aggregation_params(const TaskConfig& task) {
   return p;
 }
 
+Aggregator::Aggregator(const Assets& assets, const TaskSections& sections, const PolicyFile& base,
+                       const AggregationParams& params, int threads)
+    : assets_(assets),
+      sections_(&sections),
+      base_(base),
+      params_(params),
+      eval_(sections.eval),
+      gamma_(sections.learning.gamma),
+      refiner_(assets, sections, threads) {}
+
 Aggregator::Aggregator(const Assets& assets, const PolicyFile& base,
                        const AggregationParams& params, int threads)
     : assets_(assets),
+      sections_(nullptr),
       base_(base),
       params_(params),
       eval_(load_eval_params(assets.task->config())),
@@ -107,7 +119,9 @@ void Aggregator::step(AggregationRun& run) {
   row.goal = run.next_goal;
   row.reached = true;
   int cycle = 0;
-  Episode episode(assets_, first_goal);
+  Episode episode(
+      assets_, first_goal,
+      sections_ ? sections_->controller : load_controller_params(assets_.task->config()));
   episode.set_action_source([&](const Simulation& sim, const Goal& g) {
     const PolicyState feature = policy_state(sim, g);
     const ActionVector own = student.policy.action(feature);

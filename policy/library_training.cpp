@@ -7,7 +7,16 @@
 #include <sstream>
 #include <thread>
 
+#include "policy/task_sections.h"
+
 namespace fg {
+
+LibraryTrainer::LibraryTrainer(const Assets& assets, const TaskSections& sections,
+                               const PolicyFile& base, LibraryTrainingParams params,
+                               RefineParams refine, int threads, uint64_t seed)
+    : LibraryTrainer(assets, base, params, refine, threads, seed) {
+  sections_ = &sections;
+}
 
 LibraryTrainer::LibraryTrainer(const Assets& assets, const PolicyFile& base,
                                LibraryTrainingParams params, RefineParams refine, int threads,
@@ -41,7 +50,7 @@ LibraryStage LibraryTrainer::run_stage(int stage, PolicyFile& policy) const {
   std::mt19937_64 rng(seed_ * 1000003ull + static_cast<uint64_t>(stage));
   std::vector<Goal> goals;
   for (int i = 0; i < goal_count; ++i) goals.push_back(assets_.task->sample_goal(rng));
-  const EvalParams eval = load_eval_params(assets_.task->config());
+  const EvalParams eval = sections_ ? sections_->eval : load_eval_params(assets_.task->config());
   // The base and planner stages run the base policy's k-NN actions (the planner refines them);
   // the rounds run the library grown so far.
   // Training episodes never stay (policy/policy_controller.h): a cycle that stays runs the
@@ -56,7 +65,9 @@ LibraryStage LibraryTrainer::run_stage(int stage, PolicyFile& policy) const {
   std::vector<std::vector<CycleRecord>> recorded;
   const std::vector<GoalResult> results =
       sequential ? run_sequences(goals, runner, eval, recorded)
-                 : evaluate_goals(assets_, runner, goals, eval, threads_, refine, &recorded);
+      : sections_
+          ? evaluate_goals(assets_, *sections_, runner, goals, eval, threads_, refine, &recorded)
+          : evaluate_goals(assets_, runner, goals, eval, threads_, refine, &recorded);
   LibraryStage s;
   s.name = stage_name(stage);
   s.goals = goal_count;
@@ -88,8 +99,10 @@ std::vector<GoalResult> LibraryTrainer::run_sequences(
       const auto first = goals.begin() + static_cast<std::ptrdiff_t>(i * per);
       const auto last =
           goals.begin() + static_cast<std::ptrdiff_t>(std::min(goals.size(), (i + 1) * per));
-      done[i] = evaluate_sequential(assets_, policy, std::vector<Goal>(first, last), p, 1, {},
-                                    &cycles[i]);
+      const std::vector<Goal> sequence(first, last);
+      done[i] = sections_ ? evaluate_sequential(assets_, *sections_, policy, sequence, p, 1, {},
+                                                &cycles[i])
+                          : evaluate_sequential(assets_, policy, sequence, p, 1, {}, &cycles[i]);
     }
   };
   std::vector<std::thread> pool;

@@ -37,6 +37,11 @@ struct LibraryStage {
 class LibraryTrainer {
  public:
   /// `assets`, `base` must outlive the trainer; `refine` is the planner stage's search.
+  /// The evaluation's settings, the controller and the planner's setup come from `sections`, the
+  /// task's sections as loaded with the assets (which must outlive the trainer too).
+  LibraryTrainer(const Assets& assets, const TaskSections& sections, const PolicyFile& base,
+                 LibraryTrainingParams params, RefineParams refine, int threads, uint64_t seed);
+  /// As above, reading the sections it needs from the task file (callers with only the assets).
   LibraryTrainer(const Assets& assets, const PolicyFile& base, LibraryTrainingParams params,
                  RefineParams refine, int threads, uint64_t seed);
   /// Number of stages: base, planner, the rounds, then the sequential rounds.
@@ -56,6 +61,8 @@ class LibraryTrainer {
                                         std::vector<std::vector<CycleRecord>>& recorded) const;
 
   const Assets& assets_;
+  // nullptr: the task file is read.
+  const TaskSections* sections_ = nullptr;
   const PolicyFile& base_;
   LibraryTrainingParams params_;
   RefineParams refine_;

@@ -8,6 +8,7 @@
 #include "policy/cycle_optimizer.h"
 #include "policy/policy_controller.h"
 #include "policy/policy_state.h"
+#include "policy/task_sections.h"
 
 namespace fg {
 
@@ -192,6 +193,9 @@ ActionSource refined_action_source(const PolicyFile& policy, const LearningSetup
         .poses;
   };
 }
+
+Refiner::Refiner(const Assets& assets, const TaskSections& sections, int threads)
+    : hand_(assets.hand), setup_(make_learning_setup(assets, sections)), pool_(assets, threads) {}
 
 Refiner::Refiner(const Assets& assets, int threads)
     : hand_(assets.hand), setup_(make_learning_setup(assets)), pool_(assets, threads) {}

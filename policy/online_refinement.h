@@ -118,7 +118,10 @@ ActionSource refined_action_source(const PolicyFile& policy, const LearningSetup
 /// What refinement needs besides the policy: the task's learning setup and a rollout pool.
 class Refiner {
  public:
-  /// Reads the setup of `assets` (which must outlive this) and starts `threads` rollout threads.
+  /// Builds the setup from `assets` (which must outlive this) and `sections`, the task's sections
+  /// as loaded with them, and starts `threads` rollout threads.
+  Refiner(const Assets& assets, const TaskSections& sections, int threads);
+  /// As above, reading the sections it needs from the task file (callers with only the assets).
   Refiner(const Assets& assets, int threads);
   /// A refined action source for `policy`; policy and this Refiner must outlive it.
   ActionSource source(const PolicyFile& policy, const RefineParams& params);
