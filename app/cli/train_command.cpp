@@ -78,7 +78,7 @@ int aggregate(const TrainOptions& o) {
   const std::string log = o.out + ".aggregation.csv";
   clear_stale_temp_files(o.out);
 
-  Aggregator aggregator(assets, base, params, threads);
+  Aggregator aggregator(assets, sections, base, params, threads);
   AggregationRun run;
   if (o.resume && std::filesystem::exists(checkpoint)) {
     run = load_aggregation_run(checkpoint);
@@ -207,7 +207,7 @@ int grow_library(const TrainOptions& o) {
 
   const RefineParams refine = sections.refine;
   const CycleLibraryParams scoring = *sections.library;
-  const LibraryTrainer trainer(assets, base, params, refine, threads, o.seed);
+  const LibraryTrainer trainer(assets, sections, base, params, refine, threads, o.seed);
   const nlohmann::json settings = library_run_settings(o, base, params, scoring, refine);
   PolicyFile policy = trainer.start(scoring);
   std::vector<LibraryStage> stages;
