@@ -57,6 +57,15 @@ std::string tasks_of(GoalKind kind) {
 
 }  // namespace
 
+GoalOptionHelp goal_option_help() {
+  const std::string angle_tasks = tasks_of(GoalKind::kAngle);
+  const std::string pose_tasks = tasks_of(GoalKind::kPose);
+  return {
+      "Angle goal (" + angle_tasks + "): rad, absolute; the object starts at 0",
+      "Pose goal (" + pose_tasks + "): orientation w,x,y,z (hand frame, rotation from the start)",
+      "Pose goal (" + pose_tasks + "): offset x,y,z (m, hand frame, from the start position)"};
+}
+
 std::string GoalText::implied_task() const {
   if (!quat.empty() || !pos.empty()) return first_task_of(GoalKind::kPose);
   return angle ? first_task_of(GoalKind::kAngle) : "";

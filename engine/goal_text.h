@@ -33,4 +33,14 @@ struct GoalText {
   Goal resolve(const Task& task, std::optional<uint64_t> random_seed = std::nullopt) const;
 };
 
+/// The help of --goal, --goal-quat and --goal-pos, naming the registered tasks of each goal kind.
+struct GoalOptionHelp {
+  std::string angle;
+  std::string quat;
+  std::string pos;
+};
+
+/// The goal options' help, the same for the CLI and the viewer.
+GoalOptionHelp goal_option_help();
+
 }  // namespace fg

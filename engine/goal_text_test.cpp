@@ -34,7 +34,8 @@ TEST(GoalText, GoalsForTheKnob) {
   EXPECT_NE(error_of(a, *knob.task).find("knob goal angle 99 rad is outside"), std::string::npos);
   a = GoalText{};
   a.quat = "1,0,0,0";
-  EXPECT_NE(error_of(a, *knob.task).find("apply to tasks with a pose goal (ball)"), std::string::npos);
+  EXPECT_NE(error_of(a, *knob.task).find("apply to tasks with a pose goal (ball)"),
+            std::string::npos);
 }
 
 TEST(GoalText, GoalsForTheBall) {
@@ -62,8 +63,20 @@ TEST(GoalText, GoalsForTheBall) {
   EXPECT_NE(error_of(a, *ball.task).find("exceeds the task's max_offset"), std::string::npos);
   a = GoalText{};
   a.angle = 1;
-  EXPECT_NE(error_of(a, *ball.task).find("--goal applies to tasks with an angle goal (knob, jar)"), std::string::npos);
+  EXPECT_NE(error_of(a, *ball.task).find("--goal applies to tasks with an angle goal (knob, jar)"),
+            std::string::npos);
 }
 
 }  // namespace
+// The options' help is made from the registry, so a new task appears there without an edit.
+TEST(GoalText, OptionHelpNamesEveryRegisteredTaskOfItsGoalKind) {
+  const GoalOptionHelp help = goal_option_help();
+  for (const TaskEntry& t : registered_tasks()) {
+    const bool angle = t.goal_kind == GoalKind::kAngle;
+    EXPECT_EQ(help.angle.find(t.name) != std::string::npos, angle) << t.name;
+    EXPECT_EQ(help.quat.find(t.name) != std::string::npos, !angle) << t.name;
+    EXPECT_EQ(help.pos.find(t.name) != std::string::npos, !angle) << t.name;
+  }
+}
+
 }  // namespace fg

@@ -158,7 +158,7 @@ void define_eval_command(CLI::App& app, const std::shared_ptr<EvalOptions>& opts
   auto* sequential =
       cmd->add_flag("--sequential", opts->sequential, "Next goal on success without resetting");
   cmd->add_flag("--keep-going", opts->keep_going,
-                "In a sequence, go on after a missed goal (a dropped ball starts again from the "
+                "In a sequence, go on after a missed goal (a dropped object starts again from the "
                 "start pose) instead of stopping")
       ->needs(sequential);
   add_threads_option(*cmd, opts->threads, "Episodes in parallel (default: all cores)");

@@ -3,11 +3,10 @@
 namespace fg::cli {
 
 void GoalOptions::add_to(CLI::App& cmd) {
-  cmd.add_option("--goal", angle, "Angle goal (knob, jar): rad, absolute; the object starts at 0");
-  cmd.add_option("--goal-quat", quat,
-                 "Pose goal (ball): orientation w,x,y,z (hand frame, rotation from the start)");
-  cmd.add_option("--goal-pos", pos,
-                 "Pose goal (ball): offset x,y,z (m, hand frame, from the start position)");
+  const GoalOptionHelp help = goal_option_help();
+  cmd.add_option("--goal", angle, help.angle);
+  cmd.add_option("--goal-quat", quat, help.quat);
+  cmd.add_option("--goal-pos", pos, help.pos);
 }
 
 }  // namespace fg::cli

@@ -67,8 +67,8 @@ int run_command_line(int argc, char** argv) {
     action = fg::viewer::default_action();
 #else
     std::cerr << "fingergait: built without the viewer; use a subcommand (e.g. `fingergait run "
-                 "--task knob`), "
-                 "see --help\n";
+                 "--task "
+              << fg::default_task_name() << "`), see --help\n";
     return 2;
 #endif
   }

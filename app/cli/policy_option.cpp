@@ -8,7 +8,7 @@ void add_refine_options(CLI::App& cmd, RefineOptions& options) {
   cmd.add_option("--refine", options.generations,
                  "Refine the policy's action for each cycle with at most this many CMA-ES "
                  "generations, planned while the cycle before it runs (0: replay the policy's "
-                 "action; default: the task's \"refine\" section, none for the knob)")
+                 "action; default: the task's \"refine\" section, 0 for a task without one)")
       ->check(CLI::NonNegativeNumber);
   cmd.add_option("--refine-lambda", options.lambda, "Candidates per refining generation")
       ->check(CLI::Range(4, 10000));

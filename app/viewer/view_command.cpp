@@ -7,6 +7,7 @@
 #include "app/viewer/viewer_app.h"
 #include "engine/asset_error.h"
 #include "engine/assets.h"
+#include "engine/goal_text.h"
 #include "engine/json_reader.h"
 
 namespace fg::viewer {
@@ -71,18 +72,16 @@ void add_view_command(CLI::App& app, std::function<int()>& action) {
                 "Print where frame time goes (physics, scene, ImGui), the worst frame and the "
                 "real-time factor on exit; runs at speed x1");
   // The same options, help and messages as `fingergait run` (app/cli/goal_options).
-  cmd->add_option("--goal", o->goal.angle,
-                  "Angle goal (knob, jar): rad, absolute; the object starts at 0");
-  cmd->add_option("--goal-quat", o->goal.quat,
-                  "Pose goal (ball): orientation w,x,y,z (hand frame, rotation from the start)");
-  cmd->add_option("--goal-pos", o->goal.pos,
-                  "Pose goal (ball): offset x,y,z (m, hand frame, from the start position)");
+  const GoalOptionHelp goal_help = goal_option_help();
+  cmd->add_option("--goal", o->goal.angle, goal_help.angle);
+  cmd->add_option("--goal-quat", o->goal.quat, goal_help.quat);
+  cmd->add_option("--goal-pos", o->goal.pos, goal_help.pos);
   cmd->add_flag("--demo", o->demo,
                 "Demo: a random goal at the start and a new one each time the current one is "
                 "held for the task's eval hold_seconds, after its eval seconds, or after a drop");
   cmd->add_flag("--no-refine", o->no_refine,
-                "Start with the policy's online refinement off (the ball's blocking search; "
-                "the panel can turn it back on)");
+                "Start with the policy's online refinement off (the planner's search, which "
+                "blocks each cycle; the panel can turn it back on)");
   cmd->callback([o, &action, policy] {
     o->use_policy = policy->count() > 0;
     action = [o] { return run_view(*o); };

@@ -27,6 +27,7 @@
 #include "app/viewer/shortcuts.h"
 #include "app/viewer/sim_clock.h"
 #include "app/viewer/window.h"
+#include "engine/assets.h"
 
 namespace fg::viewer {
 
@@ -667,7 +668,8 @@ bool display_available() {
 
 int report_no_display() {
   std::cerr << "fingergait: no display (DISPLAY and WAYLAND_DISPLAY are unset), so no viewer; "
-               "run headless with `fingergait run --task knob` (see fingergait run --help)\n";
+               "run headless with `fingergait run --task "
+            << default_task_name() << "` (see fingergait run --help)\n";
   return 2;
 }
 
