@@ -167,11 +167,11 @@ void add_object(std::vector<DrawItem>& out, const Simulation& sim, const GizmoFr
     dial.color2 = kCurrent;
     out.push_back(dial);
   } else {
-    DrawItem ball =
+    DrawItem sphere =
         item(Shape::kSphere, model(pose, Vector3d::Constant(tc.object_radius)), kCurrent);
-    ball.pattern = Pattern::kBall;
-    ball.color2 = kWhite;
-    out.push_back(ball);
+    sphere.pattern = Pattern::kBall;
+    sphere.color2 = kWhite;
+    out.push_back(sphere);
   }
 }
 
