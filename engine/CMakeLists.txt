@@ -1,4 +1,8 @@
 # The simulation engine: hand model, ODE world, tasks, contacts, grasp quality. No GUI.
+# Every source in tasks/ is a task's own (engine/tasks/registry.cpp): a new task's file pair is
+# picked up without editing this list.
+file(GLOB FG_TASK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tasks/*.cpp)
+list(FILTER FG_TASK_SOURCES EXCLUDE REGEX "_(test|bench|fuzz)\\.cpp$")
 add_library(fg_engine
   asset_error.h
   assets.cpp
@@ -19,12 +23,7 @@ add_library(fg_engine
   snapshot.cpp
   task.cpp
   task_config.cpp
-  tasks/ball.cpp
-  tasks/hinged_object.cpp
-  tasks/jar.cpp
-  tasks/knob.cpp
-  tasks/registry.cpp
-  tasks/rigid_body.cpp
+  ${FG_TASK_SOURCES}
   world_config.cpp
 )
 target_include_directories(fg_engine PUBLIC ${PROJECT_SOURCE_DIR})
