@@ -17,10 +17,12 @@ namespace fg {
 
 namespace {
 
-bool joined = false;
 ExchangeStats stats;
 int rank_ = 0;
 int size_ = 1;
+
+#ifdef FG_HAVE_MPI
+bool joined = false;
 
 // An MPI launcher (OpenMPI's mpirun, or a PMI-based one such as srun) sets one of these.
 bool started_by_launcher() {
@@ -28,6 +30,7 @@ bool started_by_launcher() {
     if (std::getenv(v)) return true;
   return false;
 }
+#endif
 
 // The share of `rank` among `ranks`: contiguous, sizes differing by at most one.
 std::pair<size_t, size_t> share_of(size_t count, int rank, int ranks) {
