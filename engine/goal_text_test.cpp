@@ -68,6 +68,7 @@ TEST(GoalText, GoalsForTheBall) {
 }
 
 }  // namespace
+
 // The options' help is made from the registry, so a new task appears there without an edit.
 TEST(GoalText, OptionHelpNamesEveryRegisteredTaskOfItsGoalKind) {
   const GoalOptionHelp help = goal_option_help();
