@@ -52,7 +52,7 @@ AggregationParams load_aggregation_params(const TaskConfig& task) {
 Aggregator::Aggregator(const Assets& assets, const TaskSections& sections, const PolicyFile& base,
                        const AggregationParams& params, int threads)
     : assets_(assets),
-      sections_(&sections),
+      controller_(sections.controller),
       base_(base),
       params_(params),
       eval_(sections.eval),
@@ -61,13 +61,7 @@ Aggregator::Aggregator(const Assets& assets, const TaskSections& sections, const
 
 Aggregator::Aggregator(const Assets& assets, const PolicyFile& base,
                        const AggregationParams& params, int threads)
-    : assets_(assets),
-      sections_(nullptr),
-      base_(base),
-      params_(params),
-      eval_(load_eval_params(assets.task->config())),
-      gamma_(load_learning_params(assets.task->config()).gamma),
-      refiner_(assets, threads) {}
+    : Aggregator(assets, load_task_sections(assets.task->config()), base, params, threads) {}
 
 AggregationRun Aggregator::start(uint64_t seed) const {
   AggregationRun run;
@@ -119,9 +113,7 @@ void Aggregator::step(AggregationRun& run) {
   row.goal = run.next_goal;
   row.reached = true;
   int cycle = 0;
-  Episode episode(
-      assets_, first_goal,
-      sections_ ? sections_->controller : load_controller_params(assets_.task->config()));
+  Episode episode(assets_, first_goal, controller_);
   episode.set_action_source([&](const Simulation& sim, const Goal& g) {
     const PolicyState feature = policy_state(sim, g);
     const ActionVector own = student.policy.action(feature);

@@ -87,10 +87,10 @@ class Aggregator {
  public:
   /// Uses `threads` rollout workers for the teacher; assets and base must outlive this.
   /// The evaluation's tolerance, gamma, the controller and the teacher's setup come from
-  /// `sections`, the task's sections as loaded with the assets (which must outlive this too).
+  /// `sections`, the task's sections as loaded with the assets.
   Aggregator(const Assets& assets, const TaskSections& sections, const PolicyFile& base,
              const AggregationParams& params, int threads);
-  /// As above, reading the sections it needs from the task file (callers with only the assets).
+  /// As above, reading the task file's sections first (callers with only the assets).
   Aggregator(const Assets& assets, const PolicyFile& base, const AggregationParams& params,
              int threads);
 
@@ -103,8 +103,7 @@ class Aggregator {
 
  private:
   const Assets& assets_;
-  // nullptr: the task file is read.
-  const TaskSections* sections_;
+  ControllerParams controller_;
   const PolicyFile& base_;
   AggregationParams params_;
   EvalParams eval_;

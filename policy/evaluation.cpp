@@ -40,15 +40,10 @@ uint64_t goal_perturb_seed(const EvalParams& p, size_t goal_index) {
 
 namespace {
 
-// The controller section: `sections`' when given, else read from the task file.
-ControllerParams controller_of(const Assets& assets, const TaskSections* sections) {
-  return sections ? sections->controller : load_controller_params(assets.task->config());
-}
-
-GoalResult run_goal(const Assets& assets, const TaskSections* sections, const ActionSource& source,
+GoalResult run_goal(const Assets& assets, const TaskSections& sections, const ActionSource& source,
                     const Goal& goal, const EvalParams& p, uint64_t perturb_seed,
                     std::vector<CycleRecord>* recorded) {
-  Episode episode(assets, goal, controller_of(assets, sections));
+  Episode episode(assets, goal, sections.controller);
   Perturber perturber(p.perturb, perturb_seed, assets.task->config().object_radius);
   CycleRecorder recorder;
   episode.set_action_source(recorded ? recorder.tap(source) : source);
@@ -91,11 +86,13 @@ double percentile(std::vector<double> v, double q) {
   return v[std::max<size_t>(rank, 1) - 1];
 }
 
-// evaluate_goals; `sections` may be nullptr (then the task file is read).
-std::vector<GoalResult> evaluate(const Assets& assets, const TaskSections* sections,
-                                 const PolicyFile& policy, const std::vector<Goal>& goals,
-                                 const EvalParams& params, int threads, const RefineParams& refine,
-                                 std::vector<std::vector<CycleRecord>>* recorded) {
+}  // namespace
+
+std::vector<GoalResult> evaluate_goals(const Assets& assets, const TaskSections& sections,
+                                       const PolicyFile& policy, const std::vector<Goal>& goals,
+                                       const EvalParams& params, int threads,
+                                       const RefineParams& refine,
+                                       std::vector<std::vector<CycleRecord>>* recorded) {
   std::vector<GoalResult> results(goals.size());
   if (recorded) recorded->assign(goals.size(), {});
   const auto goal_records = [recorded](size_t i) { return recorded ? &(*recorded)[i] : nullptr; };
@@ -130,21 +127,12 @@ std::vector<GoalResult> evaluate(const Assets& assets, const TaskSections* secti
   return results;
 }
 
-}  // namespace
-
-std::vector<GoalResult> evaluate_goals(const Assets& assets, const TaskSections& sections,
-                                       const PolicyFile& policy, const std::vector<Goal>& goals,
-                                       const EvalParams& params, int threads,
-                                       const RefineParams& refine,
-                                       std::vector<std::vector<CycleRecord>>* recorded) {
-  return evaluate(assets, &sections, policy, goals, params, threads, refine, recorded);
-}
-
 std::vector<GoalResult> evaluate_goals(const Assets& assets, const PolicyFile& policy,
                                        const std::vector<Goal>& goals, const EvalParams& params,
                                        int threads, const RefineParams& refine,
                                        std::vector<std::vector<CycleRecord>>* recorded) {
-  return evaluate(assets, nullptr, policy, goals, params, threads, refine, recorded);
+  return evaluate_goals(assets, load_task_sections(assets.task->config()), policy, goals, params,
+                        threads, refine, recorded);
 }
 
 GoalResult run_sequential_goal(Episode& episode, PolicyDriver& driver, Perturber& perturber,
@@ -200,18 +188,15 @@ GoalResult run_sequential_goal(Episode& episode, PolicyDriver& driver, Perturber
   return r;
 }
 
-namespace {
-
-// evaluate_sequential; `sections` may be nullptr (then the task file is read).
-std::vector<GoalResult> evaluate_in_sequence(const Assets& assets, const TaskSections* sections,
-                                             const PolicyFile& policy,
-                                             const std::vector<Goal>& goals, const EvalParams& p,
-                                             int threads, const RefineParams& refine,
-                                             std::vector<std::vector<CycleRecord>>* recorded) {
+std::vector<GoalResult> evaluate_sequential(const Assets& assets, const TaskSections& sections,
+                                            const PolicyFile& policy,
+                                            const std::vector<Goal>& goals, const EvalParams& p,
+                                            int threads, const RefineParams& refine,
+                                            std::vector<std::vector<CycleRecord>>* recorded) {
   std::vector<GoalResult> results;
   if (recorded) recorded->clear();
   if (goals.empty()) return results;
-  Episode episode(assets, goals[0], controller_of(assets, sections));
+  Episode episode(assets, goals[0], sections.controller);
   PolicyDriver driver(assets, sections, policy, refine, PlannerClock::kBudgeted, threads);
   CycleRecorder recorder;
   episode.set_action_source(recorded ? recorder.tap(driver.source()) : driver.source());
@@ -237,21 +222,12 @@ std::vector<GoalResult> evaluate_in_sequence(const Assets& assets, const TaskSec
   return results;
 }
 
-}  // namespace
-
-std::vector<GoalResult> evaluate_sequential(const Assets& assets, const TaskSections& sections,
-                                            const PolicyFile& policy,
-                                            const std::vector<Goal>& goals, const EvalParams& p,
-                                            int threads, const RefineParams& refine,
-                                            std::vector<std::vector<CycleRecord>>* recorded) {
-  return evaluate_in_sequence(assets, &sections, policy, goals, p, threads, refine, recorded);
-}
-
 std::vector<GoalResult> evaluate_sequential(const Assets& assets, const PolicyFile& policy,
                                             const std::vector<Goal>& goals, const EvalParams& p,
                                             int threads, const RefineParams& refine,
                                             std::vector<std::vector<CycleRecord>>* recorded) {
-  return evaluate_in_sequence(assets, nullptr, policy, goals, p, threads, refine, recorded);
+  return evaluate_sequential(assets, load_task_sections(assets.task->config()), policy, goals, p,
+                             threads, refine, recorded);
 }
 
 EvalSummary summarize(const std::vector<GoalResult>& results) {

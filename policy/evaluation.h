@@ -94,7 +94,7 @@ std::vector<GoalResult> evaluate_goals(const Assets& assets, const TaskSections&
                                        const EvalParams& params, int threads,
                                        const RefineParams& refine = {},
                                        std::vector<std::vector<CycleRecord>>* recorded = nullptr);
-/// As above, reading the sections it needs from the task file (callers with only the assets).
+/// As above, reading the task file's sections first (callers with only the assets).
 std::vector<GoalResult> evaluate_goals(const Assets& assets, const PolicyFile& policy,
                                        const std::vector<Goal>& goals, const EvalParams& params,
                                        int threads, const RefineParams& refine = {},
@@ -121,7 +121,7 @@ std::vector<GoalResult> evaluate_sequential(
     const Assets& assets, const TaskSections& sections, const PolicyFile& policy,
     const std::vector<Goal>& goals, const EvalParams& params, int threads = 1,
     const RefineParams& refine = {}, std::vector<std::vector<CycleRecord>>* recorded = nullptr);
-/// As above, reading the sections it needs from the task file (callers with only the assets).
+/// As above, reading the task file's sections first (callers with only the assets).
 std::vector<GoalResult> evaluate_sequential(
     const Assets& assets, const PolicyFile& policy, const std::vector<Goal>& goals,
     const EvalParams& params, int threads = 1, const RefineParams& refine = {},

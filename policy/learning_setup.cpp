@@ -8,19 +8,15 @@
 
 namespace fg {
 
-namespace {
-
-LearningSetup build(const Assets& assets, const ControllerParams& controller,
-                    const ObjectiveParams& objective, const OptimizerParams& optimizer,
-                    const EvalParams& eval) {
+LearningSetup make_learning_setup(const Assets& assets, const TaskSections& sections) {
   const TaskConfig& config = assets.task->config();
   LearningSetup s;
   s.basis = build_pose_basis(assets.poses);
-  s.rollout.controller = controller;
-  s.rollout.objective = objective;
-  s.optimizer = optimizer;
+  s.rollout.controller = sections.controller;
+  s.rollout.objective = sections.objective;
+  s.optimizer = sections.optimizer;
   // The optimiser's hold check is the evaluation's success criterion: held for hold_seconds.
-  s.rollout.hold_check_seconds = eval.hold_seconds;
+  s.rollout.hold_check_seconds = sections.eval.hold_seconds;
   std::array<JointVector, 3> initial;
   for (int i = 0; i < 3; ++i) {
     try {
@@ -35,20 +31,8 @@ LearningSetup build(const Assets& assets, const ControllerParams& controller,
   return s;
 }
 
-}  // namespace
-
-LearningSetup make_learning_setup(const Assets& assets, const TaskSections& sections) {
-  return build(assets, sections.controller, sections.objective, sections.optimizer, sections.eval);
-}
-
 LearningSetup make_learning_setup(const Assets& assets) {
-  const TaskConfig& config = assets.task->config();
-  // In this order, so the error names the same section as before.
-  const ControllerParams controller = load_controller_params(config);
-  const ObjectiveParams objective = load_objective_params(config);
-  const OptimizerParams optimizer = load_optimizer_params(config);
-  const EvalParams eval = load_eval_params(config);
-  return build(assets, controller, objective, optimizer, eval);
+  return make_learning_setup(assets, load_task_sections(assets.task->config()));
 }
 
 }  // namespace fg

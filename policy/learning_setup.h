@@ -25,8 +25,8 @@ struct TaskSections;
 /// Builds the setup from loaded assets and the task's sections as loaded with them
 /// (policy/task_sections.h); throws AssetError for a bad optimizer.initial_poses name.
 LearningSetup make_learning_setup(const Assets& assets, const TaskSections& sections);
-/// As above, reading the sections it needs from the task file (for callers that hold only the
-/// assets); throws AssetError for a bad section.
+/// As above, reading the task file's sections first (for callers that hold only the assets);
+/// throws AssetError for a bad section.
 LearningSetup make_learning_setup(const Assets& assets);
 
 }  // namespace fg

@@ -7,26 +7,24 @@
 #include <sstream>
 #include <thread>
 
-#include "policy/task_sections.h"
-
 namespace fg {
 
 LibraryTrainer::LibraryTrainer(const Assets& assets, const TaskSections& sections,
                                const PolicyFile& base, LibraryTrainingParams params,
                                RefineParams refine, int threads, uint64_t seed)
-    : LibraryTrainer(assets, base, params, refine, threads, seed) {
-  sections_ = &sections;
-}
-
-LibraryTrainer::LibraryTrainer(const Assets& assets, const PolicyFile& base,
-                               LibraryTrainingParams params, RefineParams refine, int threads,
-                               uint64_t seed)
     : assets_(assets),
+      sections_(sections),
       base_(base),
       params_(params),
       refine_(refine),
       threads_(threads),
       seed_(seed) {}
+
+LibraryTrainer::LibraryTrainer(const Assets& assets, const PolicyFile& base,
+                               LibraryTrainingParams params, RefineParams refine, int threads,
+                               uint64_t seed)
+    : LibraryTrainer(assets, load_task_sections(assets.task->config()), base, params, refine,
+                     threads, seed) {}
 
 std::string LibraryTrainer::stage_name(int stage) const {
   if (stage == 0) return "base";
@@ -50,7 +48,7 @@ LibraryStage LibraryTrainer::run_stage(int stage, PolicyFile& policy) const {
   std::mt19937_64 rng(seed_ * 1000003ull + static_cast<uint64_t>(stage));
   std::vector<Goal> goals;
   for (int i = 0; i < goal_count; ++i) goals.push_back(assets_.task->sample_goal(rng));
-  const EvalParams eval = sections_ ? sections_->eval : load_eval_params(assets_.task->config());
+  const EvalParams eval = sections_.eval;
   // Training episodes never stay (policy/policy_controller.h): a cycle that stays runs the
   // targets of the state it started from, which mean nothing from another state, so it is no
   // record to replay (measured: a library grown with stays did worse, README).
@@ -64,10 +62,9 @@ LibraryStage LibraryTrainer::run_stage(int stage, PolicyFile& policy) const {
   const bool sequential = stage >= 2 + params_.rounds;
   std::vector<std::vector<CycleRecord>> recorded;
   const std::vector<GoalResult> results =
-      sequential ? run_sequences(goals, runner, eval, recorded)
-      : sections_
-          ? evaluate_goals(assets_, *sections_, runner, goals, eval, threads_, refine, &recorded)
-          : evaluate_goals(assets_, runner, goals, eval, threads_, refine, &recorded);
+      sequential
+          ? run_sequences(goals, runner, eval, recorded)
+          : evaluate_goals(assets_, sections_, runner, goals, eval, threads_, refine, &recorded);
   LibraryStage s;
   s.name = stage_name(stage);
   s.goals = goal_count;
@@ -100,9 +97,7 @@ std::vector<GoalResult> LibraryTrainer::run_sequences(
       const auto last =
           goals.begin() + static_cast<std::ptrdiff_t>(std::min(goals.size(), (i + 1) * per));
       const std::vector<Goal> sequence(first, last);
-      done[i] = sections_ ? evaluate_sequential(assets_, *sections_, policy, sequence, p, 1, {},
-                                                &cycles[i])
-                          : evaluate_sequential(assets_, policy, sequence, p, 1, {}, &cycles[i]);
+      done[i] = evaluate_sequential(assets_, sections_, policy, sequence, p, 1, {}, &cycles[i]);
     }
   };
   std::vector<std::thread> pool;

@@ -17,6 +17,7 @@
 #include "policy/cycle_library.h"
 #include "policy/evaluation.h"
 #include "policy/policy_file.h"
+#include "policy/task_sections.h"
 
 namespace fg {
 
@@ -38,10 +39,10 @@ class LibraryTrainer {
  public:
   /// `assets`, `base` must outlive the trainer; `refine` is the planner stage's search.
   /// The evaluation's settings, the controller and the planner's setup come from `sections`, the
-  /// task's sections as loaded with the assets (which must outlive the trainer too).
+  /// task's sections as loaded with the assets.
   LibraryTrainer(const Assets& assets, const TaskSections& sections, const PolicyFile& base,
                  LibraryTrainingParams params, RefineParams refine, int threads, uint64_t seed);
-  /// As above, reading the sections it needs from the task file (callers with only the assets).
+  /// As above, reading the task file's sections first (callers with only the assets).
   LibraryTrainer(const Assets& assets, const PolicyFile& base, LibraryTrainingParams params,
                  RefineParams refine, int threads, uint64_t seed);
   /// Number of stages: base, planner, the rounds, then the sequential rounds.
@@ -61,8 +62,7 @@ class LibraryTrainer {
                                         std::vector<std::vector<CycleRecord>>& recorded) const;
 
   const Assets& assets_;
-  // nullptr: the task file is read.
-  const TaskSections* sections_ = nullptr;
+  TaskSections sections_;
   const PolicyFile& base_;
   LibraryTrainingParams params_;
   RefineParams refine_;

@@ -121,7 +121,7 @@ class Refiner {
   /// Builds the setup from `assets` (which must outlive this) and `sections`, the task's sections
   /// as loaded with them, and starts `threads` rollout threads.
   Refiner(const Assets& assets, const TaskSections& sections, int threads);
-  /// As above, reading the sections it needs from the task file (callers with only the assets).
+  /// As above, reading the task file's sections first (callers with only the assets).
   Refiner(const Assets& assets, int threads);
   /// A refined action source for `policy`; policy and this Refiner must outlive it.
   ActionSource source(const PolicyFile& policy, const RefineParams& params);

@@ -5,22 +5,17 @@
 
 namespace fg {
 
-PolicyDriver::PolicyDriver(const Assets& assets, const TaskSections& sections,
-                           const PolicyFile& policy, const RefineParams& refine, PlannerClock clock,
-                           int threads)
-    : PolicyDriver(assets, &sections, policy, refine, clock, threads) {}
-
 PolicyDriver::PolicyDriver(const Assets& assets, const PolicyFile& policy,
                            const RefineParams& refine, PlannerClock clock, int threads)
-    : PolicyDriver(assets, nullptr, policy, refine, clock, threads) {}
+    : PolicyDriver(assets, load_task_sections(assets.task->config()), policy, refine, clock,
+                   threads) {}
 
-PolicyDriver::PolicyDriver(const Assets& assets, const TaskSections* sections,
+PolicyDriver::PolicyDriver(const Assets& assets, const TaskSections& sections,
                            const PolicyFile& policy, const RefineParams& refine, PlannerClock clock,
                            int threads)
     : assets_(assets), policy_(policy) {
   if (!refining(refine)) return;
-  setup_ = std::make_unique<LearningSetup>(sections ? make_learning_setup(assets, *sections)
-                                                    : make_learning_setup(assets));
+  setup_ = std::make_unique<LearningSetup>(make_learning_setup(assets, sections));
   planner_ = std::make_unique<CyclePlanner>(assets, policy, *setup_, refine,
                                             refine.rollouts_per_second, clock, threads);
 }

@@ -21,12 +21,9 @@ class PolicyDriver {
   /// The planner's setup comes from `sections`, the task's sections as loaded with the assets.
   PolicyDriver(const Assets& assets, const TaskSections& sections, const PolicyFile& policy,
                const RefineParams& refine, PlannerClock clock, int threads);
-  /// As above, reading the sections it needs from the task file (callers with only the assets).
+  /// As above, reading the task file's sections first (callers with only the assets).
   PolicyDriver(const Assets& assets, const PolicyFile& policy, const RefineParams& refine,
                PlannerClock clock, int threads);
-  /// One of the above: `sections` may be nullptr (then the task file is read).
-  PolicyDriver(const Assets& assets, const TaskSections* sections, const PolicyFile& policy,
-               const RefineParams& refine, PlannerClock clock, int threads);
 
   /// The action source to give the episode (valid while the driver lives).
   ActionSource source();

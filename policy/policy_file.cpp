@@ -198,12 +198,8 @@ void remove_policy_file(const std::string& path) {
   std::filesystem::remove(cycles_file_path(path));
 }
 
-namespace {
-
-// load_policy_file; `library` scores recorded cycles, or nullptr to read the task's "library"
-// section here.
-PolicyFile load_policy(const std::string& path, const Assets& assets,
-                       const CycleLibraryParams* library) {
+PolicyFile load_policy_file(const std::string& path, const Assets& assets,
+                            const TaskSections& sections) {
   const nlohmann::json doc = JsonReader::parse_file(path);
   const JsonReader root(doc, path);
   if (!root.raw().is_object()) root.fail("expected a JSON object");
@@ -254,25 +250,17 @@ PolicyFile load_policy(const std::string& path, const Assets& assets,
   }
   if (root.has("training")) p.training = root.at("training").raw();
   if (root.has("cycles")) {
-    if (!assets.task->config().document.contains("library"))
+    if (!sections.library)
       root.at("cycles").fail("recorded cycles need a \"library\" section in " +
                              assets.task->config().source_file);
-    p.library.set_params(library ? *library : load_cycle_library_params(assets.task->config()));
+    p.library.set_params(*sections.library);
     load_cycles(root.at("cycles"), path, p.library);
   }
   return p;
 }
 
-}  // namespace
-
-PolicyFile load_policy_file(const std::string& path, const Assets& assets,
-                            const TaskSections& sections) {
-  // Without a "library" section the task has no scoring, and load_policy refuses cycles.
-  return load_policy(path, assets, sections.library ? &*sections.library : nullptr);
-}
-
 PolicyFile load_policy_file(const std::string& path, const Assets& assets) {
-  return load_policy(path, assets, nullptr);
+  return load_policy_file(path, assets, load_task_sections(assets.task->config()));
 }
 
 }  // namespace fg

@@ -53,8 +53,7 @@ struct TaskSections;
 /// Throws AssetError naming the file and what is wrong.
 PolicyFile load_policy_file(const std::string& path, const Assets& assets,
                             const TaskSections& sections);
-/// As above, reading the "library" section from the task file (for callers that hold only the
-/// assets).
+/// As above, reading the task file's sections first (for callers that hold only the assets).
 PolicyFile load_policy_file(const std::string& path, const Assets& assets);
 
 /// The shipped policy of the task: <assets>/policies/<task>.json.

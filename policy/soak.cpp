@@ -8,16 +8,12 @@
 
 namespace fg {
 
-namespace {
-
-// soak; `sections` may be nullptr (then the task file is read).
-SoakReport run_soak(const Assets& assets, const TaskSections* sections, const PolicyFile& policy,
-                    const SoakParams& params, const SoakMeasure& measure) {
+SoakReport soak(const Assets& assets, const TaskSections& sections, const PolicyFile& policy,
+                const SoakParams& params, const SoakMeasure& measure) {
   SoakReport report;
   std::mt19937_64 rng(params.seed);
   Goal goal = assets.task->sample_goal(rng);
-  Episode episode(assets, goal,
-                  sections ? sections->controller : load_controller_params(assets.task->config()));
+  Episode episode(assets, goal, sections.controller);
   PolicyDriver driver(assets, sections, policy, params.refine, PlannerClock::kBudgeted,
                       params.threads);
   episode.set_action_source(driver.source());
@@ -54,16 +50,9 @@ SoakReport run_soak(const Assets& assets, const TaskSections* sections, const Po
   return report;
 }
 
-}  // namespace
-
-SoakReport soak(const Assets& assets, const TaskSections& sections, const PolicyFile& policy,
-                const SoakParams& params, const SoakMeasure& measure) {
-  return run_soak(assets, &sections, policy, params, measure);
-}
-
 SoakReport soak(const Assets& assets, const PolicyFile& policy, const SoakParams& params,
                 const SoakMeasure& measure) {
-  return run_soak(assets, nullptr, policy, params, measure);
+  return soak(assets, load_task_sections(assets.task->config()), policy, params, measure);
 }
 
 }  // namespace fg

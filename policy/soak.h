@@ -57,7 +57,7 @@ using SoakMeasure = std::function<long(const SoakSample& totals)>;
 /// as loaded with the assets.
 SoakReport soak(const Assets& assets, const TaskSections& sections, const PolicyFile& policy,
                 const SoakParams& params, const SoakMeasure& measure = nullptr);
-/// As above, reading the sections it needs from the task file (callers with only the assets).
+/// As above, reading the task file's sections first (callers with only the assets).
 SoakReport soak(const Assets& assets, const PolicyFile& policy, const SoakParams& params,
                 const SoakMeasure& measure = nullptr);
 
