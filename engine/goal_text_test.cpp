@@ -41,11 +41,11 @@ TEST(GoalText, GoalsForTheKnob) {
 TEST(GoalText, GoalsForTheBall) {
   const Assets ball = load_assets(FG_ASSETS_DIR, "ball");
   GoalText a;
-  a.pos = "0.002, 0, -0.001";
+  a.pos = "0.002, -0.001, 0";
   EXPECT_EQ(a.implied_task(), "ball");
   // The part not given is the start's (like `run`), not the task's default rotation.
   Goal g = a.resolve(*ball.task);
-  EXPECT_TRUE(g.offset.isApprox(Eigen::Vector3d(0.002, 0, -0.001)));
+  EXPECT_TRUE(g.offset.isApprox(Eigen::Vector3d(0.002, -0.001, 0)));
   EXPECT_TRUE(g.rotation.isApprox(Eigen::Quaterniond::Identity()));
   a.quat = "2,0,0,0";
   g = a.resolve(*ball.task);
@@ -56,9 +56,11 @@ TEST(GoalText, GoalsForTheBall) {
   EXPECT_EQ(error_of(a, *ball.task), "--goal-quat: \"x\" is not a finite number");
   a.quat = "0,0,0,0";
   EXPECT_EQ(error_of(a, *ball.task), "--goal-quat: expected a non-zero quaternion");
-  a.quat = "0,0,0,1";  // 180 degrees
-  EXPECT_NE(error_of(a, *ball.task).find("exceeds the task's max_rotation"), std::string::npos);
+  a.quat = "0,0,0,1";  // 180 degrees: the whole sphere is in range
+  EXPECT_NEAR(a.resolve(*ball.task).rotation.w(), 0, 1e-15);
   a.quat.clear();
+  a.pos = "0,0,0.002";  // off the palm plane, where the ball cannot be
+  EXPECT_NE(error_of(a, *ball.task).find("2 mm off the palm plane"), std::string::npos);
   a.pos = "0.5,0,0";
   EXPECT_NE(error_of(a, *ball.task).find("exceeds the task's max_offset"), std::string::npos);
   a = GoalText{};

@@ -77,6 +77,9 @@ struct PoseGoalSpec {
   /// (m; goal.max_offset).
   double max_rotation = M_PI / 2;
   double max_offset = 0.01;
+  /// The plane (through the start position) in which goal offsets lie: the object's centre
+  /// rests on the palm and can move only across it (unit, hand frame; goal.palm_normal).
+  Eigen::Vector3d palm_normal = Eigen::Vector3d::UnitZ();
   /// The controller holds when both are this close to the goal (rad and m;
   /// controller.goal_tolerance_rotation and goal_tolerance_position).
   double tolerance_rotation = 0.05;
@@ -132,6 +135,11 @@ class Task {
   virtual const PoseGoalSpec* pose_goal() const { return nullptr; }
   /// The rolling and spinning resistance of the hand's contacts with the object.
   virtual ContactResistance contact_resistance() const { return {}; }
+  /// JSON pointers (RFC 6901) of the task file's fields that say what is asked of a policy, not
+  /// what it was trained on: the goal range, the default goal, the hold tolerance. A policy's
+  /// asset hash leaves them out, so a trained policy stays valid when they change (a retrain
+  /// may differ).
+  virtual std::vector<std::string> asked_fields() const { return {}; }
   /// The goal as JSON, as in a goals file: {"angle"} or {"quat" (w, x, y, z), "pos"}.
   nlohmann::json goal_json(const Goal& g) const;
   /// The inverse of goal_json (not range-checked); throws AssetError naming the field.

@@ -194,10 +194,11 @@ TEST(BallTask, GoalRange) {
   const BallTask t = ball();
   EXPECT_NO_THROW(t.check_goal(t.default_goal()));
   Goal g;
-  g.rotation = about(t.settings().goal.max_rotation + 0.01, Eigen::Vector3d::UnitX());
-  EXPECT_THROW(t.check_goal(g), std::invalid_argument);
+  // The whole sphere (a smaller range is refused beyond its edge: engine/tasks/ball_test.cpp).
+  g.rotation = about(M_PI, Eigen::Vector3d::UnitX());
+  EXPECT_NO_THROW(t.check_goal(g));
   g = Goal{};
-  g.offset = Eigen::Vector3d(0, 0, t.settings().goal.max_offset * 1.01);
+  g.offset = Eigen::Vector3d(t.settings().goal.max_offset * 1.01, 0, 0);
   EXPECT_THROW(t.check_goal(g), std::invalid_argument);
   g.offset = Eigen::Vector3d(std::nan(""), 0, 0);
   EXPECT_THROW(t.check_goal(g), std::invalid_argument);
@@ -351,6 +352,7 @@ TEST(TaskConfig, BadFieldsNameFileAndField) {
   // Found with tests/fuzz (task): a default goal outside the goal range loaded, and every run
   // without a goal then failed on it.
   ball = JsonReader::parse_file(kAssets + "/tasks/ball.json");
+  ball["goal"]["max_rotation"] = M_PI / 2;
   ball["goal"]["default_quat"] = {0, 1, 0, 0};
   std::ofstream(ball_file) << ball.dump();
   try {
@@ -375,6 +377,7 @@ TEST(TaskConfig, BadFieldsNameFileAndField) {
                   "0.02 m");
   }
   ball = JsonReader::parse_file(kAssets + "/tasks/ball.json");
+  ball["goal"]["max_rotation"] = M_PI / 2;
   ball["goal"]["default_quat"] = {0.7071, 0.7071, 0, 0};
   std::ofstream(ball_file) << ball.dump();
   EXPECT_NEAR(rotation_angle_between(Eigen::Quaterniond::Identity(),

@@ -234,12 +234,16 @@ EvalSummary summarize(const std::vector<GoalResult>& results) {
   EvalSummary s;
   if (results.empty()) return s;
   std::vector<double> times;
+  std::vector<double> rotation_errors;
+  std::vector<double> position_errors;
   double cycles = 0;
   bool streak = true;
   int run = 0;
   int nontrivial_successes = 0;
   for (const GoalResult& r : results) {
     if (r.success) times.push_back(r.time_to_goal);
+    rotation_errors.push_back(r.final_rotation_error);
+    position_errors.push_back(r.final_position_error);
     s.already_met += r.met_at_start ? 1 : 0;
     nontrivial_successes += r.success && !r.met_at_start ? 1 : 0;
     cycles += r.cycles;
@@ -255,6 +259,10 @@ EvalSummary summarize(const std::vector<GoalResult>& results) {
     s.success_rate_nontrivial = static_cast<double>(nontrivial_successes) / nontrivial;
   s.median_time_to_goal = percentile(times, 0.5);
   s.p90_time_to_goal = percentile(times, 0.9);
+  s.median_rotation_error = percentile(rotation_errors, 0.5);
+  s.p90_rotation_error = percentile(rotation_errors, 0.9);
+  s.median_position_error = percentile(position_errors, 0.5);
+  s.p90_position_error = percentile(position_errors, 0.9);
   s.mean_cycles = cycles / results.size();
   return s;
 }

@@ -76,6 +76,12 @@ struct EvalSummary {
   int consecutive_successes = 0;
   /// The most goals reached in a row anywhere in the list.
   int longest_streak = 0;
+  /// Nearest-rank median and 90th percentile of the final rotation (rad) and position (m)
+  /// errors over every goal, dropped ones included.
+  double median_rotation_error = -1;
+  double p90_rotation_error = -1;
+  double median_position_error = -1;
+  double p90_position_error = -1;
 };
 
 /// True when the state is within the task's success tolerance of the goal.
@@ -128,7 +134,7 @@ std::vector<GoalResult> evaluate_sequential(
     std::vector<std::vector<CycleRecord>>* recorded = nullptr);
 
 /// Success rate (over all goals and over those not met at the start), time-to-goal
-/// percentiles over successes, mean cycles and drops.
+/// percentiles over successes, final-error percentiles over all goals, mean cycles and drops.
 EvalSummary summarize(const std::vector<GoalResult>& results);
 
 /// One fingerprint of a whole evaluation: 64-bit FNV-1a over the goals' state_hash values in

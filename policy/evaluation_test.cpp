@@ -40,5 +40,35 @@ TEST(Summarize, TheFirstAndTheLongestStreakOfASequence) {
   EXPECT_EQ(s.longest_streak, 3);
 }
 
+// Nearest-rank percentiles over every goal, the dropped one included: for errors sorted
+// ascending e1..e5, the median is e3 (rank ceil(0.5 * 5)) and the 90th percentile e5 (rank
+// ceil(0.9 * 5)).
+TEST(Summarize, FinalErrorPercentilesAreNearestRankOverEveryGoal) {
+  const double rotation[] = {0.30, 0.02, 2.50, 0.08, 0.05};
+  const double position[] = {0.004, 0.001, 0.060, 0.003, 0.002};
+  std::vector<GoalResult> results;
+  for (int i = 0; i < 5; ++i) {
+    GoalResult r = result(rotation[i] <= 0.1, false, i == 2);
+    r.final_rotation_error = rotation[i];
+    r.final_position_error = position[i];
+    results.push_back(r);
+  }
+  const EvalSummary s = summarize(results);
+  EXPECT_DOUBLE_EQ(s.median_rotation_error, 0.08);
+  EXPECT_DOUBLE_EQ(s.p90_rotation_error, 2.50);
+  EXPECT_DOUBLE_EQ(s.median_position_error, 0.003);
+  EXPECT_DOUBLE_EQ(s.p90_position_error, 0.060);
+  // Ten goals: the median is the 5th smallest, the 90th percentile the 9th.
+  results.clear();
+  for (int i = 10; i >= 1; --i) {
+    GoalResult r = result(true, false);
+    r.final_rotation_error = 0.01 * i;
+    results.push_back(r);
+  }
+  EXPECT_DOUBLE_EQ(summarize(results).median_rotation_error, 0.05);
+  EXPECT_DOUBLE_EQ(summarize(results).p90_rotation_error, 0.09);
+  EXPECT_EQ(summarize({}).median_rotation_error, -1);
+}
+
 }  // namespace
 }  // namespace fg

@@ -70,15 +70,15 @@ TEST(LibraryTraining, StagesAddTheirCyclesTheSameForAnyThreadCount) {
     EXPECT_TRUE(records[0][i] == records[1][i]) << "record " << i;
 }
 
-// Within one episode (here without a hold at the goal), a cycle starts where the one before it
-// ended.
+// Within one episode (here without a hold at the goal: 2.8 rad is far more than 2 s of cycles
+// turn the ball), a cycle starts where the one before it ended.
 TEST(LibraryTraining, AnEpisodesRecordsChainEndToStart) {
   const Assets assets = load_assets(FG_ASSETS_DIR, "ball");
   const PolicyFile base = base_policy(assets);
   EvalParams eval = load_eval_params(assets.task->config());
   eval.seconds = 2;
   Goal far;
-  far.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(1.3, Eigen::Vector3d(1, 1, 0).normalized()));
+  far.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(2.8, Eigen::Vector3d(1, 1, 0).normalized()));
   std::vector<std::vector<CycleRecord>> recorded;
   const std::vector<GoalResult> r = evaluate_goals(assets, base, {far}, eval, 1, {}, &recorded);
   ASSERT_EQ(r.size(), 1u);

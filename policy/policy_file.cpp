@@ -112,6 +112,12 @@ uint64_t asset_hash(const Assets& assets) {
   // library episodes do hold and resume, so a retrain after changing it may differ; a trained
   // policy stays valid.
   if (task.contains("controller")) task["controller"].erase("resume_ratio");
+  // What the task asks (its goal range and tolerances) is a question put to the policy, not part
+  // of what it learned.
+  for (const std::string& field : assets.task->asked_fields()) {
+    const nlohmann::json::json_pointer pointer(field);
+    if (task.contains(pointer)) task[pointer.parent_pointer()].erase(pointer.back());
+  }
   hash_bytes(h, task.dump());
   return h;
 }

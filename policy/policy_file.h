@@ -30,8 +30,9 @@ struct PolicyFile {
   nlohmann::json training = nlohmann::json::object();
 };
 
-/// FNV-1a hash of the bytes of hand.json, world.json, poses.json and tasks/<task>.json: a
-/// policy is only valid for the exact assets it was trained with.
+/// FNV-1a hash of the bytes of hand.json, world.json, poses.json and tasks/<task>.json (without
+/// its usage-only sections and the task's asked_fields()): a policy is only valid for the assets
+/// it was trained with.
 uint64_t asset_hash(const Assets& assets);
 
 /// Writes the file atomically, and a policy with recorded cycles also its cycles file

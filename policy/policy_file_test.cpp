@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 #include <gtest/gtest.h>
 
@@ -239,6 +240,35 @@ TEST_F(PolicyFileTest, RecordedCyclesNeedTheTasksLibrarySection) {
   }
   EXPECT_NE(e.find("cycles"), std::string::npos) << e;
   EXPECT_NE(e.find("\"library\" section"), std::string::npos) << e;
+}
+
+// The goal range and the hold tolerance are what is asked of a policy: changing them keeps
+// its asset hash; changing what it learned from (the ball's mass) does not.
+TEST_F(PolicyFileTest, TheAskedFieldsAreNotHashed) {
+  const fs::path copy = dir / "asked";
+  fs::create_directories(copy / "tasks");
+  for (const char* f : {"hand.json", "world.json", "poses.json"})
+    fs::copy_file(fs::path(FG_ASSETS_DIR) / f, copy / f);
+  const auto hash_with = [&](const std::function<void(nlohmann::json&)>& edit) {
+    nlohmann::json task = assets.task->config().document;
+    edit(task);
+    write((copy / "tasks" / "ball.json").string(), task.dump(2));
+    return asset_hash(load_assets(copy.string(), "ball"));
+  };
+  const uint64_t shipped = asset_hash(assets);
+  EXPECT_EQ(hash_with([](nlohmann::json&) {}), shipped);
+  EXPECT_EQ(hash_with([](nlohmann::json& t) {
+              t["goal"]["max_rotation"] = 1.0;
+              t["goal"]["max_offset"] = 0.005;
+              t["goal"]["palm_normal"] = {0, 1, 0};
+              t["goal"]["default_quat"] = {1, 0, 0, 0};
+              t["goal"]["default_pos"] = {0, 0, 0};
+              t["controller"]["goal_tolerance_rotation"] = 0.3;
+              t["controller"]["goal_tolerance_position"] = 0.005;
+            }),
+            shipped);
+  EXPECT_NE(hash_with([](nlohmann::json& t) { t["object"]["mass"] = 0.07; }), shipped);
+  EXPECT_NE(hash_with([](nlohmann::json& t) { t["goal"]["position_scale"] = 20.0; }), shipped);
 }
 
 }  // namespace

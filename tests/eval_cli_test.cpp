@@ -1,10 +1,13 @@
 // `fingergait eval` and `run --policy` with the shipped policies, with bars lower than the
 // issue's measured ones (the note has the full 100-goal figures): a regression net, not a
 // measurement.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -47,7 +50,7 @@ TEST(EvalCli, BallResultsAreConsistent) {
     if (g["success"].get<bool>()) {
       ++successes;
       EXPECT_FALSE(g["dropped"].get<bool>());
-      EXPECT_LE(g["rotation_error"].get<double>(), 0.4);
+      EXPECT_LE(g["rotation_error"].get<double>(), 0.1);
       EXPECT_LE(g["position_error"].get<double>(), 0.01);
       EXPECT_GE(g["time_to_goal"].get<double>(), 0.0);
     } else {
@@ -59,6 +62,28 @@ TEST(EvalCli, BallResultsAreConsistent) {
   EXPECT_DOUBLE_EQ(j["summary"]["success_rate"].get<double>(), successes / 6.0);
 }
 
+// --min-goal-rotation draws goals again until they are that far from the start: none is free,
+// and the summary's error percentiles are those of the goals listed.
+TEST(EvalCli, MinGoalRotationLeavesNoFreeGoals) {
+  const Outcome o =
+      run("eval --task ball --goals 8 --seed 3 --min-goal-rotation 2.5 --refine 0 --seconds 0.5 "
+          "--json");
+  ASSERT_EQ(o.status, 0) << o.out;
+  const auto j = nlohmann::json::parse(o.out);
+  std::vector<double> errors;
+  for (const auto& g : j["goals"]) {
+    const double w = std::abs(g["goal"]["quat"][0].get<double>());
+    EXPECT_GE(2 * std::acos(std::min(1.0, w)), 2.5 - 1e-9);
+    EXPECT_EQ(g["goal"]["pos"][2].get<double>(), 0.0);  // in the palm plane
+    errors.push_back(g["rotation_error"].get<double>());
+  }
+  EXPECT_EQ(j["summary"]["already_met"].get<int>(), 0);
+  std::sort(errors.begin(), errors.end());
+  EXPECT_DOUBLE_EQ(j["summary"]["median_rotation_error"].get<double>(), errors[3]);
+  EXPECT_DOUBLE_EQ(j["summary"]["p90_rotation_error"].get<double>(), errors[7]);
+  EXPECT_EQ(run("eval --task ball --goals 2 --min-goal-rotation 4").status, 2);  // beyond pi
+}
+
 // The shipped ball policy with the task's pipelined planner (budgeted, deterministic) rolls the
 // ball to goals 50, 72 and 78 degrees away in two or more cycles each (goals of `eval --goals
 // 100 --seed 1`; all three are reached, the bar is lower to catch regressions, not to measure).
@@ -67,11 +92,11 @@ TEST(EvalCli, ShippedBallPolicyRollsTheBallToGoalsOverSeveralCycles) {
   fs::create_directories(dir);
   const std::string goals = (dir / "goals.jsonl").string();
   std::ofstream(goals)
-      << R"({"pos": [-0.0016266294128208614, -0.005567326520132075, 0.005793039390129671], "quat": [0.9061007759874142, 0.34463799301998455, 0.2170565868524521, 0.11442235632133603]})"
+      << R"({"pos": [-0.0016266294128208614, -0.005567326520132075, 0.0], "quat": [0.9061007759874142, 0.34463799301998455, 0.2170565868524521, 0.11442235632133603]})"
       << "\n"
-      << R"({"pos": [-0.004279163692936378, -0.004601209916810392, -0.0005081238862887316], "quat": [0.8075203491269709, -0.1327833182711288, 0.49309954405131917, -0.29518183513072815]})"
+      << R"({"pos": [-0.004279163692936378, -0.004601209916810392, 0.0], "quat": [0.8075203491269709, -0.1327833182711288, 0.49309954405131917, -0.29518183513072815]})"
       << "\n"
-      << R"({"pos": [0.004358800757127163, -0.0017951553108841933, -0.004246830851033983], "quat": [0.7771312084653084, 0.5140912432218266, 0.14302556420857682, 0.33364796785639883]})"
+      << R"({"pos": [0.004358800757127163, -0.0017951553108841933, 0.0], "quat": [0.7771312084653084, 0.5140912432218266, 0.14302556420857682, 0.33364796785639883]})"
       << "\n";
   const Outcome o = run("eval --task ball --goals-file " + goals + " --json");
   fs::remove_all(dir);
@@ -84,21 +109,22 @@ TEST(EvalCli, ShippedBallPolicyRollsTheBallToGoalsOverSeveralCycles) {
   EXPECT_GE(j["summary"]["mean_cycles"].get<double>(), 2.0);
 }
 
-// The shipped ball policy replays its own stored actions (no search at all) to goals 57-78
-// degrees away in four to thirteen cycles each, without a drop: four goals of `eval --goals 100
-// --seed 1 --refine 0` that it reaches there. Replay is deterministic, so all four must hold.
-TEST(EvalCli, ShippedBallPolicyReachesFarGoalsFromItsStoredActions) {
+// The shipped ball policy replays its own stored actions (no search at all) to goals 60-177
+// degrees away at the task's tolerance (0.1 rad and 1 cm, held), without a drop: four goals of
+// `eval --goals 40 --seed 1 --min-goal-rotation 0.5 --refine 0` that it reaches there, each in
+// a 20 s episode. Replay is deterministic, so all four must hold.
+TEST(EvalCli, ShippedBallPolicyReachesFarGoalsAtTheTaskToleranceFromItsStoredActions) {
   const fs::path dir = fs::temp_directory_path() / ("fg_ball_stored_" + std::to_string(getpid()));
   fs::create_directories(dir);
   const std::string goals = (dir / "goals.jsonl").string();
   std::ofstream(goals)
-      << R"({"pos": [-0.004279163692936378, -0.004601209916810392, -0.0005081238862887316], "quat": [0.8075203491269709, -0.1327833182711288, 0.49309954405131917, -0.29518183513072815]})"
+      << R"({"pos": [-0.008590648815347766, 0.003926601525292101, 0.0], "quat": [0.026133833962288997, -0.8259297314408892, 0.1370298612047676, 0.546241630217447]})"
       << "\n"
-      << R"({"pos": [0.007592358419309018, 0.002783335905666304, 0.003635326398197225], "quat": [0.82120263667196, 0.3215831524768851, 0.3921949780955534, -0.2615217098496368]})"
+      << R"({"pos": [-0.006705188797804833, -0.006375664919233231, 0.0], "quat": [0.14964484876159456, 0.6883929352930851, 0.6871434582443852, -0.17763854781447763]})"
       << "\n"
-      << R"({"pos": [0.004358800757127163, -0.0017951553108841933, -0.004246830851033983], "quat": [0.7771312084653084, 0.5140912432218266, 0.14302556420857682, 0.33364796785639883]})"
+      << R"({"pos": [-0.002543267340040115, -0.004078710102513756, 0.0], "quat": [0.762154628006558, 0.36027362929998674, 0.001376214034891197, -0.5378859926361079]})"
       << "\n"
-      << R"({"pos": [-0.005819182440772572, -0.000199623429793232, 0.0016136516173497185], "quat": [0.8768355555342886, 0.4025382649806347, -0.26251954233959823, -0.014347252944854455]})"
+      << R"({"pos": [0.0003368817182512427, -0.0043676998247260115, 0.0], "quat": [0.8675166166105228, 0.20153017380085847, 0.4520029155794351, -0.04993869501816203]})"
       << "\n";
   const Outcome o = run("eval --task ball --goals-file " + goals + " --refine 0 --json");
   fs::remove_all(dir);
@@ -108,7 +134,8 @@ TEST(EvalCli, ShippedBallPolicyReachesFarGoalsFromItsStoredActions) {
   EXPECT_EQ(j["summary"]["already_met"].get<int>(), 0);
   EXPECT_EQ(j["summary"]["success_rate_nontrivial"].get<double>(), 1.0);
   EXPECT_EQ(j["summary"]["drops"].get<int>(), 0);
-  EXPECT_GE(j["summary"]["mean_cycles"].get<double>(), 2.0);
+  EXPECT_LE(j["summary"]["p90_rotation_error"].get<double>(), 0.1);
+  for (const auto& g : j["goals"]) EXPECT_LE(g["rotation_error"].get<double>(), 0.1);
 }
 
 // Pushed once a second on average (the knob task's "perturb" section), the shipped knob policy

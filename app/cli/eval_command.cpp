@@ -1,6 +1,7 @@
 #include "app/cli/eval_command.h"
 
 #include <chrono>
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -21,6 +22,7 @@ struct EvalOptions {
   std::string policy;
   int goals = 0;
   std::optional<uint64_t> seed;
+  double min_goal_rotation = 0;
   std::string goals_file;
   double seconds = 0;
   bool sequential = false;
@@ -33,6 +35,19 @@ struct EvalOptions {
   std::optional<double> perturb_rate;
   std::optional<double> perturb_impulse;
 };
+
+// Draws at most this many goals for one that is --min-goal-rotation from the start.
+constexpr int kMaxGoalDraws = 100000;
+
+// A random goal at least o.min_goal_rotation from the object's start (rotation or angle).
+Goal sample_far_goal(const Task& task, std::mt19937_64& rng, const EvalOptions& o) {
+  for (int i = 0; i < kMaxGoalDraws; ++i) {
+    const Goal g = task.sample_goal(rng);
+    if (task.rotation_error(ObjectState{}, g) >= o.min_goal_rotation) return g;
+  }
+  throw std::invalid_argument("--min-goal-rotation " + std::to_string(o.min_goal_rotation) +
+                              ": no goal of the task's range is that far from the start");
+}
 
 // Prints the outcome, or with `report_out` stores the `--json` report there instead.
 int evaluate(const EvalOptions& o, nlohmann::json* report_out = nullptr) {
@@ -59,7 +74,7 @@ int evaluate(const EvalOptions& o, nlohmann::json* report_out = nullptr) {
     goals = load_goals_file(o.goals_file, *assets.task);
   } else {
     std::mt19937_64 rng(o.seed.value_or(1));
-    for (int i = 0; i < o.goals; ++i) goals.push_back(assets.task->sample_goal(rng));
+    for (int i = 0; i < o.goals; ++i) goals.push_back(sample_far_goal(*assets.task, rng, o));
   }
   const int threads = resolve_threads(o.threads);
   const RefineParams refine = resolve_refine(o.refine, sections.refine);
@@ -89,6 +104,10 @@ int evaluate(const EvalOptions& o, nlohmann::json* report_out = nullptr) {
                             {"success_rate", s.success_rate},
                             {"median_time_to_goal", s.median_time_to_goal},
                             {"p90_time_to_goal", s.p90_time_to_goal},
+                            {"median_rotation_error", s.median_rotation_error},
+                            {"p90_rotation_error", s.p90_rotation_error},
+                            {"median_position_error", s.median_position_error},
+                            {"p90_position_error", s.p90_position_error},
                             {"mean_cycles", s.mean_cycles},
                             {"drops", s.drops},
                             {"already_met", s.already_met},
@@ -137,8 +156,10 @@ int evaluate(const EvalOptions& o, nlohmann::json* report_out = nullptr) {
                           ")"
                     : "")
             << ", median time to goal " << s.median_time_to_goal << " s (p90 " << s.p90_time_to_goal
-            << " s), " << s.mean_cycles << " cycles per goal, " << s.drops << " drops; " << wall
-            << " s wall\n";
+            << " s), final error median " << s.median_rotation_error << " rad / "
+            << s.median_position_error * 1e3 << " mm (p90 " << s.p90_rotation_error << " rad / "
+            << s.p90_position_error * 1e3 << " mm), " << s.mean_cycles << " cycles per goal, "
+            << s.drops << " drops; " << wall << " s wall\n";
   return 0;
 }
 
@@ -151,6 +172,11 @@ void define_eval_command(CLI::App& app, const std::shared_ptr<EvalOptions>& opts
   auto* goals =
       cmd->add_option("--goals", opts->goals, "Number of random goals")->check(CLI::PositiveNumber);
   cmd->add_option("--seed", opts->seed, "Seed of the random goals")->needs(goals);
+  cmd->add_option("--min-goal-rotation", opts->min_goal_rotation,
+                  "Draw random goals again until they are at least this far (rad) from the "
+                  "object's start")
+      ->check(CLI::Range(0.0, M_PI))
+      ->needs(goals);
   auto* file =
       cmd->add_option("--goals-file", opts->goals_file, "One JSON goal per line")->excludes(goals);
   cmd->add_option("--seconds", opts->seconds, "Simulated seconds per goal (default: the task's)")

@@ -50,6 +50,10 @@ const std::map<std::string, FieldKind>& summary_fields() {
       {"success_rate_nontrivial", FieldKind::kNumber},
       {"median_time_to_goal", FieldKind::kNumber},
       {"p90_time_to_goal", FieldKind::kNumber},
+      {"median_rotation_error", FieldKind::kNumber},
+      {"p90_rotation_error", FieldKind::kNumber},
+      {"median_position_error", FieldKind::kNumber},
+      {"p90_position_error", FieldKind::kNumber},
       {"mean_cycles", FieldKind::kNumber},
       {"drops", FieldKind::kCount},
       {"already_met", FieldKind::kCount},
@@ -541,8 +545,10 @@ double round_outward(double v, bool up) {
 nlohmann::json bound_value(const Expectation& e, double measured, bool upper) {
   const double margin = e.margin.relative ? e.margin.amount * std::abs(measured) : e.margin.amount;
   const double bound = upper ? measured + margin : measured - margin;
+  // Counts are never negative, so a lower bound stops at 0.
   if (e.kind == FieldKind::kCount)
-    return static_cast<long long>(upper ? std::ceil(bound - 1e-9) : std::floor(bound + 1e-9));
+    return static_cast<long long>(upper ? std::ceil(bound - 1e-9)
+                                        : std::max(0.0, std::floor(bound + 1e-9)));
   return round_outward(bound, upper);
 }
 

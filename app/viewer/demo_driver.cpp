@@ -46,6 +46,9 @@ void DemoDriver::restart_clock(const Session& session) {
 
 void DemoDriver::next_goal(Session& session, DemoEvent why) {
   last_event_ = why;
+  const Episode& ep = session.episode();
+  last_rotation_error_ = ep.task().rotation_error(ep.sim().object_state(), ep.goal());
+  last_position_error_ = ep.task().position_error(ep.sim().object_state(), ep.goal());
   session.set_goal(session.random_goal());
   // After a drop the episode restarts; set first, so its first cycle aims at the new goal.
   if (why == DemoEvent::kDropped) session.reset();

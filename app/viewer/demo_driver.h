@@ -53,6 +53,10 @@ class DemoDriver {
   }
   /// Why the previous goal ended.
   DemoEvent last_event() const { return last_event_; }
+  /// Where the previous goal ended: its rotation (rad; an angle goal's angle) and position (m)
+  /// errors when the demo moved on, or -1 before the first goal ended.
+  double last_rotation_error() const { return last_rotation_error_; }
+  double last_position_error() const { return last_position_error_; }
   /// Thresholds, hold time and time limit in use.
   const EvalParams& params() const { return params_; }
 
@@ -73,6 +77,8 @@ class DemoDriver {
   int drops_ = 0;
   int goals_ = 0;
   DemoEvent last_event_ = DemoEvent::kNone;
+  double last_rotation_error_ = -1;
+  double last_position_error_ = -1;
 };
 
 }  // namespace fg::viewer

@@ -35,7 +35,8 @@ TEST(DemoDriver, UsesTheTasksEvalSectionAndStartsOnARandomGoal) {
   DemoDriver d(s);
   EXPECT_DOUBLE_EQ(d.params().seconds, 20.0);
   EXPECT_DOUBLE_EQ(d.params().hold_seconds, 0.5);
-  EXPECT_DOUBLE_EQ(d.params().success_rotation, 0.4);
+  EXPECT_DOUBLE_EQ(d.params().success_rotation, 0.1);
+  EXPECT_EQ(d.last_rotation_error(), -1);  // no goal has ended yet
   d.start(s);
   EXPECT_FALSE(same_goal(s.episode().goal(), s.assets().task->default_goal()));
   EXPECT_EQ(d.goals(), 1);
@@ -99,8 +100,12 @@ TEST(DemoDriver, TheShippedKnobPolicyReachesGoals) {
     const Goal before = s.episode().goal();
     s.step();
     if (d.after_step(s) == DemoEvent::kReached) {
-      EXPECT_TRUE(within_tolerance(*s.assets().task, p, s.episode().sim().object_state(), before));
+      const ObjectState now = s.episode().sim().object_state();
+      EXPECT_TRUE(within_tolerance(*s.assets().task, p, now, before));
       EXPECT_FALSE(same_goal(s.episode().goal(), before));
+      // The panel's "previous goal" error is where the reached goal ended.
+      EXPECT_DOUBLE_EQ(d.last_rotation_error(), s.assets().task->rotation_error(now, before));
+      EXPECT_LE(d.last_rotation_error(), p.success_rotation);
     }
   }
   EXPECT_GE(d.reached(), 2) << d.timed_out() << " timed out";

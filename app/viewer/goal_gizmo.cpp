@@ -18,6 +18,8 @@ constexpr double kArrowLength = 0.022;
 constexpr double kArrowPickRadius = 0.0025;
 // Drag planes seen closer to edge-on than this (|cos|) give unstable angles: ignore the motion.
 constexpr double kGrazingCos = 0.05;
+// A hand axis within about 25 degrees of the palm normal gets no move arrow.
+constexpr double kNormalAxisCos = 0.9;
 
 struct Hit {
   GizmoHandle handle = GizmoHandle::kNone;
@@ -92,6 +94,7 @@ GizmoFrame gizmo_frame(const Simulation& sim) {
   if (const PoseGoalSpec* pose = task.pose_goal()) {
     f.max_rotation = pose->max_rotation;
     f.max_offset = pose->max_offset;
+    f.palm_normal = pose->palm_normal;
   }
   if (angle) {
     f.object_height = angle->height;
@@ -120,6 +123,7 @@ Goal clamp_pose_goal(const GizmoFrame& frame, const Goal& goal) {
   const Eigen::AngleAxisd aa(goal.rotation.normalized());  // angle in [0, pi]
   g.rotation =
       Eigen::Quaterniond(Eigen::AngleAxisd(std::min(aa.angle(), frame.max_rotation), aa.axis()));
+  g.offset -= frame.palm_normal * frame.palm_normal.dot(g.offset);
   if (g.offset.norm() > frame.max_offset) g.offset *= frame.max_offset / g.offset.norm();
   return g;
 }
@@ -151,6 +155,10 @@ std::array<Eigen::Vector3d, 2> GoalGizmo::move_arrow(int i, const Goal& goal) co
   return {base, base + axis * kArrowLength};
 }
 
+bool GoalGizmo::has_move_arrow(int i) const {
+  return std::abs(frame_.palm_normal[i]) < kNormalAxisCos;
+}
+
 GizmoHandle GoalGizmo::pick(const Ray& ray, const Goal& goal, double metres_per_pixel) const {
   const double tol = kPickPixels * metres_per_pixel;
   Hit best;
@@ -164,7 +172,7 @@ GizmoHandle GoalGizmo::pick(const Ray& ray, const Goal& goal, double metres_per_
   for (int i = 0; i < 3; ++i) {
     const auto arrow = move_arrow(i, goal);
     const RaySegmentApproach a = closest_approach(ray, arrow[0], arrow[1]);
-    if (a.distance <= kArrowPickRadius + tol)
+    if (has_move_arrow(i) && a.distance <= kArrowPickRadius + tol)
       consider(best, static_cast<GizmoHandle>(static_cast<int>(GizmoHandle::kMove0) + i), a.t);
     consider(best, static_cast<GizmoHandle>(static_cast<int>(GizmoHandle::kRotate0) + i),
              ring_hit(ray, rotation_ring(i, goal), kTubeRadius + tol));

@@ -57,6 +57,8 @@ struct GizmoFrame {
   /// Goal range of the task.
   double angle_min = -M_PI, angle_max = M_PI;
   double max_rotation = M_PI / 2, max_offset = 0.01;
+  /// Pose goal: offsets lie in the plane with this normal (hand frame).
+  Eigen::Vector3d palm_normal = Eigen::Vector3d::UnitZ();
   /// Angle goal: the ring the goal marker slides on.
   Ring angle_ring;
 };
@@ -66,7 +68,8 @@ GizmoFrame gizmo_frame(const Simulation& sim);
 
 /// Angle goal clamped into the task's range.
 double clamp_goal_angle(const GizmoFrame& frame, double angle);
-/// Pose goal with rotation and offset scaled back into the task's range.
+/// Pose goal with its offset projected onto the palm plane, rotation and offset scaled back into
+/// the task's range.
 Goal clamp_pose_goal(const GizmoFrame& frame, const Goal& goal);
 
 /// Handles of a goal and the drag that edits it.
@@ -94,6 +97,9 @@ class GoalGizmo {
   Ring rotation_ring(int i, const Goal& goal) const;
   /// Pose goal: translation arrow i (along hand axis i) from its base to its tip.
   std::array<Eigen::Vector3d, 2> move_arrow(int i, const Goal& goal) const;
+  /// Whether hand axis i gets a move arrow: not when it runs (nearly) along the palm normal,
+  /// where a goal cannot move.
+  bool has_move_arrow(int i) const;
 
   /// The handle the ray hits first; `metres_per_pixel` at the gizmo turns kPickPixels into metres.
   GizmoHandle pick(const Ray& ray, const Goal& goal, double metres_per_pixel) const;

@@ -182,5 +182,24 @@ TEST(BallGizmo, ClampKeepsGoalsInTheTaskRange) {
   EXPECT_NO_THROW(assets.task->check_goal(clamp_pose_goal(gizmo_frame(sim), g)));
 }
 
+// The ball rests on the palm: a dragged goal stays in the palm plane, and the hand axis along
+// the palm normal has no move arrow.
+TEST(BallGizmo, GoalsStayInThePalmPlane) {
+  const Assets assets = load_assets(default_assets_dir(), "ball");
+  Simulation sim(assets.hand, assets.world, *assets.task, assets.start_pose());
+  const GizmoFrame f = gizmo_frame(sim);
+  const Eigen::Vector3d n = assets.task->pose_goal()->palm_normal;
+  EXPECT_NEAR((f.palm_normal - n).norm(), 0, 1e-15);
+  Goal g;
+  g.offset = Eigen::Vector3d(0.003, -0.002, 0.004);
+  const Goal c = clamp_pose_goal(f, g);
+  EXPECT_NEAR(n.dot(c.offset), 0, 1e-15);
+  EXPECT_NO_THROW(assets.task->check_goal(c));
+  const GoalGizmo gizmo(f);
+  int arrows = 0;
+  for (int i = 0; i < 3; ++i) arrows += gizmo.has_move_arrow(i) ? 1 : 0;
+  EXPECT_EQ(arrows, 2);
+}
+
 }  // namespace
 }  // namespace fg::viewer

@@ -126,6 +126,14 @@ void demo_section(const Session& s, const DemoDriver& d) {
   ImGui::SameLine();
   ImGui::TextColored(kDim, "%d timed out, %d drops", d.timed_out(), d.drops());
   ImGui::TextColored(kDim, "previous goal: %s", demo_event_name(d.last_event()));
+  if (d.last_rotation_error() >= 0) {
+    ImGui::SameLine();
+    if (s.assets().task->goal_kind() == GoalKind::kAngle)
+      ImGui::TextColored(kDim, "%.1f deg off", d.last_rotation_error() * kDeg);
+    else
+      ImGui::TextColored(kDim, "%.1f deg, %.1f mm off", d.last_rotation_error() * kDeg,
+                         d.last_position_error() * 1e3);
+  }
   char overlay[48];
   std::snprintf(overlay, sizeof overlay, "%.1f / %.0f s on this goal", d.seconds_on_goal(),
                 p.seconds);
@@ -170,7 +178,16 @@ void phase_section(const Session& s) {
   ImGui::SameLine(220);
   ImGui::Text("cycles: %d", c.cycles);
   if (c.holding) {
-    ImGui::TextColored(kOkColor, "holding at goal");
+    // Where the hand stopped: what a person compares with the ghost.
+    const ObjectState now = s.episode().sim().object_state();
+    const Goal& goal = s.episode().goal();
+    if (task.goal_kind() == GoalKind::kAngle)
+      ImGui::TextColored(kOkColor, "holding at goal, %.1f deg off",
+                         task.rotation_error(now, goal) * kDeg);
+    else
+      ImGui::TextColored(kOkColor, "holding at goal, %.1f deg and %.1f mm off",
+                         task.rotation_error(now, goal) * kDeg,
+                         task.position_error(now, goal) * 1e3);
   } else if (const AngleGoalSpec* angle = task.angle_goal()) {
     ImGui::TextColored(kDim, "holds within %.1f deg of the goal", angle->tolerance * kDeg);
   } else if (const PoseGoalSpec* pose = task.pose_goal()) {

@@ -220,6 +220,7 @@ void add_gizmo(std::vector<DrawItem>& out, const Episode& episode, const GoalGiz
     const auto mov = static_cast<GizmoHandle>(static_cast<int>(GizmoHandle::kMove0) + i);
     out.push_back(gizmo_part(
         torus(gizmo.rotation_ring(i, goal), GoalGizmo::kTubeRadius, kAxisColors[i]), hot(rot)));
+    if (!gizmo.has_move_arrow(i)) continue;
     const auto a = gizmo.move_arrow(i, goal);
     std::vector<DrawItem> parts;
     arrow(parts, a[0], a[1], 0.0014, kAxisColors[i], true);

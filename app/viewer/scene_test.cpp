@@ -41,12 +41,13 @@ TEST(Scene, KnobShowsHandDialAndGoalRing) {
   }
 }
 
-TEST(Scene, BallShowsGhostBallWithThreeRingsAndArrows) {
+// Two arrows: the ball's goal moves in the palm plane only.
+TEST(Scene, BallShowsGhostBallWithThreeRingsAndTwoArrows) {
   Session s(default_assets_dir(), "ball");
   ViewToggles t;
   const auto items = build_scene(s.episode(), s.gizmo(), t, GizmoState{});
   EXPECT_EQ(count(items, Shape::kTorus), 3);
-  EXPECT_GE(count(items, Shape::kCone), 3);
+  EXPECT_GE(count(items, Shape::kCone), 2);
   const int balls = static_cast<int>(std::count_if(
       items.begin(), items.end(), [](const DrawItem& d) { return d.pattern == Pattern::kBall; }));
   EXPECT_EQ(balls, 1);

@@ -45,6 +45,8 @@ class BallTask : public Task {
   ObjectFeatures policy_features(const ObjectState& s, const Goal& g) const override;
   /// A free sphere at its start position.
   std::unique_ptr<ObjectBody> build_object(const ObjectBuildContext& c) const override;
+  /// The goal range, the palm plane, the default goal and the controller's goal tolerances.
+  std::vector<std::string> asked_fields() const override;
   GoalKind goal_kind() const override { return GoalKind::kPose; }
   bool can_drop() const override { return true; }
   const PoseGoalSpec* pose_goal() const override { return &settings_.goal; }
