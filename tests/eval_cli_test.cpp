@@ -82,6 +82,29 @@ TEST(EvalCli, MinGoalRotationLeavesNoFreeGoals) {
   EXPECT_DOUBLE_EQ(j["summary"]["median_rotation_error"].get<double>(), errors[3]);
   EXPECT_DOUBLE_EQ(j["summary"]["p90_rotation_error"].get<double>(), errors[7]);
   EXPECT_EQ(run("eval --task ball --goals 2 --min-goal-rotation 4").status, 2);  // beyond pi
+  EXPECT_DOUBLE_EQ(j["summary"]["success_rotation"].get<double>(), 0.1);  // the task's
+}
+
+// --success-rotation and --success-position measure the same episodes at another tolerance: the
+// physics (state hash) is the same, the successes are those within it at the end.
+TEST(EvalCli, ASuccessToleranceOverrideJudgesTheSameEpisodes) {
+  const std::string args = "eval --task ball --goals 4 --seed 2 --refine 0 --seconds 2 --json";
+  const Outcome tight = run(args);
+  const Outcome loose = run(args + " --success-rotation 0.4 --success-position 0.02");
+  ASSERT_EQ(tight.status, 0) << tight.out;
+  ASSERT_EQ(loose.status, 0) << loose.out;
+  const auto t = nlohmann::json::parse(tight.out);
+  const auto l = nlohmann::json::parse(loose.out);
+  EXPECT_EQ(t["summary"]["state_hash"], l["summary"]["state_hash"]);
+  EXPECT_DOUBLE_EQ(l["summary"]["success_rotation"].get<double>(), 0.4);
+  EXPECT_DOUBLE_EQ(l["summary"]["success_position"].get<double>(), 0.02);
+  for (size_t i = 0; i < l["goals"].size(); ++i) {
+    const auto& g = l["goals"][i];
+    EXPECT_EQ(g["success"].get<bool>(), !g["dropped"].get<bool>() &&
+                                            g["rotation_error"].get<double>() <= 0.4 &&
+                                            g["position_error"].get<double>() <= 0.02);
+  }
+  EXPECT_EQ(run("eval --task ball --goals 2 --success-rotation 0").status, 2);
 }
 
 // The shipped ball policy with the task's pipelined planner (budgeted, deterministic) rolls the

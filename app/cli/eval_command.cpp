@@ -23,6 +23,8 @@ struct EvalOptions {
   int goals = 0;
   std::optional<uint64_t> seed;
   double min_goal_rotation = 0;
+  std::optional<double> success_rotation;
+  std::optional<double> success_position;
   std::string goals_file;
   double seconds = 0;
   bool sequential = false;
@@ -57,6 +59,8 @@ int evaluate(const EvalOptions& o, nlohmann::json* report_out = nullptr) {
   const PolicyFile policy = load_policy_or_shipped(o.policy, assets, sections);
   EvalParams params = sections.eval;
   if (o.seconds > 0) params.seconds = o.seconds;
+  if (o.success_rotation) params.success_rotation = *o.success_rotation;
+  if (o.success_position) params.success_position = *o.success_position;
   params.continue_after_failure = o.keep_going;
   const bool perturbing = o.perturb || o.perturb_rate || o.perturb_impulse;
   if (perturbing) {
@@ -113,6 +117,8 @@ int evaluate(const EvalOptions& o, nlohmann::json* report_out = nullptr) {
                             {"already_met", s.already_met},
                             {"success_rate_nontrivial", s.success_rate_nontrivial},
                             {"episode_seconds", params.seconds},
+                            {"success_rotation", params.success_rotation},
+                            {"success_position", params.success_position},
                             {"wall_seconds", wall},
                             {"episodes_per_second", results.size() / std::max(wall, 1e-9)},
                             {"state_hash", hash_hex(combined_state_hash(results))}};
@@ -181,6 +187,13 @@ void define_eval_command(CLI::App& app, const std::shared_ptr<EvalOptions>& opts
       cmd->add_option("--goals-file", opts->goals_file, "One JSON goal per line")->excludes(goals);
   cmd->add_option("--seconds", opts->seconds, "Simulated seconds per goal (default: the task's)")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--success-rotation", opts->success_rotation,
+                  "Success tolerance in rad (default: the task's \"eval\" section); the hand still "
+                  "holds at the controller's own tolerance")
+      ->check(CLI::Range(1e-6, M_PI));
+  cmd->add_option("--success-position", opts->success_position,
+                  "Success tolerance in m (default: the task's \"eval\" section)")
+      ->check(CLI::Range(1e-6, 1.0));
   auto* sequential =
       cmd->add_flag("--sequential", opts->sequential, "Next goal on success without resetting");
   cmd->add_flag("--keep-going", opts->keep_going,
