@@ -1,5 +1,5 @@
 #!/bin/sh
-# The shipped ball policy's recipe: value iteration, five dataset aggregations, then the cycle
+# The shipped ball policy's recipe: value iteration, two dataset aggregations, then the cycle
 # library grown on top (README, "Shipped policies"). Every step is deterministic for its seed
 # and resumable: run the script again after a stop and it continues from the last finished
 # step's output and the running step's checkpoint. About 80 min on 2 cores.
@@ -28,11 +28,8 @@ step() {
   touch "$work/$out.done"
 }
 
-step ball_vi --seed 1                                    # 350 states
-step ball_dagger1 --aggregate "$work/ball_vi.json" --seed 7 # 3 x 40 goals, the first round teacher-driven
+step ball_vi --seed 1                                       # 350 states
+step ball_dagger1 --aggregate "$work/ball_vi.json" --seed 7    # 3 x 40 goals, the first round teacher-driven
 step ball_dagger2 --aggregate "$work/ball_dagger1.json" --seed 8 --rounds 2 --teacher-rounds 0 --goals 30
-step ball_dagger3 --aggregate "$work/ball_dagger2.json" --seed 9 --rounds 1 --teacher-rounds 0 --goals 30
-step ball_dagger4 --aggregate "$work/ball_dagger3.json" --seed 10 --rounds 2 --teacher-rounds 0 --goals 30
-step ball_dagger5 --aggregate "$work/ball_dagger4.json" --seed 11 --rounds 2 --teacher-rounds 0 --goals 30
-step ball --library "$work/ball_dagger5.json" --seed 1     # the task's "library" section
+step ball --library "$work/ball_dagger2.json" --seed 1       # the task's "library" section
 echo "ball policy: $work/ball.json (with ball.cycles); ship it with: cp $work/ball.json $work/ball.cycles assets/policies/"

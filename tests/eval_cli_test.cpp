@@ -82,7 +82,7 @@ TEST(EvalCli, MinGoalRotationLeavesNoFreeGoals) {
   EXPECT_DOUBLE_EQ(j["summary"]["median_rotation_error"].get<double>(), errors[3]);
   EXPECT_DOUBLE_EQ(j["summary"]["p90_rotation_error"].get<double>(), errors[7]);
   EXPECT_EQ(run("eval --task ball --goals 2 --min-goal-rotation 4").status, 2);  // beyond pi
-  EXPECT_DOUBLE_EQ(j["summary"]["success_rotation"].get<double>(), 0.1);  // the task's
+  EXPECT_DOUBLE_EQ(j["summary"]["success_rotation"].get<double>(), 0.1);         // the task's
 }
 
 // --success-rotation and --success-position measure the same episodes at another tolerance: the
