@@ -261,9 +261,10 @@ TEST_F(PullSession, ADragLiftsTheBallToTheTargetAndThePolicyCarriesOn) {
   const double r = task.object_radius;
   EXPECT_NEAR((session_->pull()->target - centre()).norm(), r, 1e-9);
   EXPECT_EQ(session_->pull_force(), Vector3d::Zero());
-  // Drag the cursor 8 cm up the screen, out of the cupped hand.
+  // Drag the cursor 12 cm up the screen, out of the cupped hand (and mostly out of the fingers'
+  // reach: at 8 cm the shipped policy's fingers touched the ball every few steps).
   const Vector3d start = centre();
-  const Vector3d aim = session_->pull()->target + Vector3d(0, 0, 0.08);
+  const Vector3d aim = session_->pull()->target + Vector3d(0, 0, 0.12);
   session_->pull_to(Ray{ray.origin, (aim - ray.origin).normalized()});
   const double initial = stretch();
   ASSERT_GT(initial, 0.07);
