@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <vector>
 
@@ -31,9 +32,14 @@ BallTask ball_with(const std::function<void(nlohmann::json&)>& edit) {
   edit(doc);
   const std::string file = (dir / "ball.json").string();
   std::ofstream(file) << doc.dump();
-  BallTask task(load_task_config(file));
-  std::filesystem::remove_all(dir);
-  return task;
+  try {
+    BallTask task(load_task_config(file));
+    std::filesystem::remove_all(dir);
+    return task;
+  } catch (...) {
+    std::filesystem::remove_all(dir);
+    throw;
+  }
 }
 
 // Kolmogorov-Smirnov distance between the samples and a CDF.
