@@ -27,7 +27,7 @@ if(FINGERGAIT_FUZZ)
 endif()
 
 find_package(PkgConfig REQUIRED)
-# policy/cluster.cpp: without MPI a run is a cluster of one rank, and everything else is the same.
+# policy/cluster/cluster.cpp: without MPI a run is a cluster of one rank, and everything else is the same.
 if(FINGERGAIT_MPI)
   find_package(MPI COMPONENTS CXX QUIET)
 endif()
@@ -43,9 +43,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
-# The compressed cycles file beside a policy with a cycle library (policy/cycle_codec.h).
+# The compressed cycles file beside a policy with a cycle library (policy/formats/cycle_codec.h).
 find_package(ZLIB REQUIRED)
-# k-d tree of the cycle library (policy/cycle_library.cpp); header only, no CMake package.
+# k-d tree of the cycle library (policy/acting/cycle_library.cpp); header only, no CMake package.
 find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
 
 # Where the binaries look for assets/ and shaders/ when run from the build tree.

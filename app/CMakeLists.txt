@@ -14,6 +14,8 @@ target_include_directories(fg_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fg_cli PUBLIC fg_engine fg_policy CLI11::CLI11 nlohmann_json::nlohmann_json)
 # regress --junit writes its XML with tinyxml2.
 target_link_libraries(fg_cli PRIVATE PkgConfig::TINYXML2)
+# The parts of `regress` (suite reader, runner, JUnit writer) and their unit tests.
+include(cli/regress/sources.cmake)
 
 add_executable(fingergait cli/main.cpp)
 target_link_libraries(fingergait PRIVATE fg_cli)
@@ -26,7 +28,7 @@ endif()
 target_compile_definitions(fingergait PRIVATE FINGERGAIT_VERSION="${PROJECT_VERSION}")
 
 # `cmake --install build --prefix P`: P/bin/fingergait finds P/share/fingergait/{assets,shaders}
-# from any working directory (engine/assets.cpp and viewer/resource_paths.cpp look there).
+# from any working directory (engine/assets.cpp and viewer/gl/resource_paths.cpp look there).
 include(GNUInstallDirs)
 install(TARGETS fingergait RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/

@@ -14,6 +14,7 @@ add_library(fg_engine
   grasp_quality.cpp
   hand_kinematics.cpp
   hand_model.cpp
+  interrupt.cpp
   json_reader.cpp
   ode_runtime.cpp
   perturbation.cpp

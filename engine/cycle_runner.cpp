@@ -25,8 +25,12 @@ ControllerEvent CycleRunner::update(const CycleStep& step, const Goal& goal) {
                             sim_.task().goal_ratio(step.object, goal), sim_.dt()};
   const ControllerEvent e = update_controller(params_, in, controller_);
   // Holding is entered by a transition to release, whose pose the hand then keeps.
-  if (e.transitioned && !e.cycle_completed)
-    sim_.set_targets(poses_.pose[static_cast<int>(controller_.phase)]);
+  if (e.transitioned && !e.cycle_completed) {
+    if (controller_.holding && params_.hold_in_place)
+      sim_.set_targets(sim_.joint_angles());
+    else
+      sim_.set_targets(poses_.pose[static_cast<int>(controller_.phase)]);
+  }
   return e;
 }
 

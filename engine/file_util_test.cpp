@@ -1,5 +1,6 @@
 // Atomic output files (engine/file_util.cpp): the file appears whole or not at all, pieces are
-// written as they come, and a write error is an exception naming the path.
+// written as they come, a write error is an exception naming the path, and the temporary files
+// of live writers are listed for a signal handler to remove.
 #include "engine/file_util.h"
 
 #include <gtest/gtest.h>
@@ -9,7 +10,11 @@
 
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
+#include <stdexcept>
+#include <thread>
+#include <vector>
 
 namespace fg {
 namespace {
@@ -86,6 +91,74 @@ TEST_F(FileUtilTest, ASpecialFileIsWrittenInPlaceNotReplaced) {
   write_file_atomically("/dev/null", "discarded\n");
   EXPECT_TRUE(fs::is_character_file("/dev/null"));
   EXPECT_FALSE(fs::exists("/dev/null.tmp." + std::to_string(::getpid())));
+}
+
+TEST_F(FileUtilTest, ATemporaryIsListedUntilCommittedOrDestroyed) {
+  const int before = pending_temporary_count();
+  {
+    AtomicFileWriter out((dir_ / "a.csv").string());
+    EXPECT_EQ(pending_temporary_count(), before + 1);
+    out.commit();
+    EXPECT_EQ(pending_temporary_count(), before);
+  }
+  {
+    AtomicFileWriter out((dir_ / "b.csv").string());
+    EXPECT_EQ(pending_temporary_count(), before + 1);
+  }
+  EXPECT_EQ(pending_temporary_count(), before);
+  AtomicFileWriter special("/dev/null");  // no temporary to list
+  EXPECT_EQ(pending_temporary_count(), before);
+}
+
+TEST_F(FileUtilTest, RemovingPendingTemporariesSparesCommittedFiles) {
+  write_file_atomically((dir_ / "done.json").string(), "done\n");
+  {
+    AtomicFileWriter a((dir_ / "a.csv").string()), b((dir_ / "b.csv").string());
+    a.append("half");
+    EXPECT_EQ(entries(), 3);
+    remove_pending_temporaries();
+    EXPECT_EQ(entries(), 1);
+    EXPECT_EQ(pending_temporary_count(), 0);
+    // What a handler removed cannot be committed; the writer still says so cleanly.
+    EXPECT_THROW(a.commit(), std::runtime_error);
+  }
+  EXPECT_EQ(read(dir_ / "done.json"), "done\n");
+  EXPECT_EQ(entries(), 1);
+  // The slots are free again for new writers.
+  AtomicFileWriter c((dir_ / "c.csv").string());
+  EXPECT_EQ(pending_temporary_count(), 1);
+  remove_pending_temporaries();
+  EXPECT_EQ(entries(), 1);
+}
+
+TEST_F(FileUtilTest, MoreWritersThanListSlotsStillWork) {
+  std::vector<std::unique_ptr<AtomicFileWriter>> writers;
+  for (int i = 0; i < 100; ++i)
+    writers.push_back(std::make_unique<AtomicFileWriter>((dir_ / std::to_string(i)).string()));
+  EXPECT_EQ(pending_temporary_count(), 64);  // the rest are unlisted, not refused
+  for (auto& w : writers) {
+    w->append("x\n");
+    w->commit();
+  }
+  writers.clear();
+  EXPECT_EQ(pending_temporary_count(), 0);
+  EXPECT_EQ(entries(), 100);
+}
+
+TEST_F(FileUtilTest, WritersInManyThreadsKeepTheListConsistent) {
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 8; ++t)
+    threads.emplace_back([this, t] {
+      for (int i = 0; i < 200; ++i) {
+        const std::string p = (dir_ / (std::to_string(t) + "_" + std::to_string(i % 4))).string();
+        AtomicFileWriter out(p);
+        out.append("row\n");
+        if (i % 2 == 0) out.commit();
+      }
+    });
+  for (std::thread& t : threads) t.join();
+  EXPECT_EQ(pending_temporary_count(), 0);
+  EXPECT_EQ(entries(), 8 * 2);  // files 0 and 2 of each thread were committed, nothing else left
 }
 
 }  // namespace

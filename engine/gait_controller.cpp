@@ -55,6 +55,7 @@ ControllerParams load_controller_params(const TaskConfig& task) {
   p.min_phase_time = c.at("min_phase_time").number_in(0, p.max_phase_time);
   // Optional: the knob's shipped file predates it and its policy is hashed with the file.
   if (c.raw().contains("resume_ratio")) p.resume_ratio = c.at("resume_ratio").number_in(1, 100);
+  if (c.raw().contains("hold_in_place")) p.hold_in_place = c.at("hold_in_place").boolean();
   return p;
 }
 

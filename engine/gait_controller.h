@@ -59,6 +59,9 @@ struct ControllerParams {
   /// A held goal is given up (a new cycle starts) beyond this goal ratio, so noise at the
   /// tolerance boundary does not toggle the hold.
   double resume_ratio = 2.0;
+  /// The hand holds a goal with its joints where they were when the hold began instead of in
+  /// the release pose: fingers left on the object keep a push from turning it away.
+  bool hold_in_place = false;
 };
 
 /// Reads the "controller" section of a task file (Qbar comes from "grasp.quality_target").

@@ -1,4 +1,4 @@
-# Unit tests of the engine (one gtest binary per source file) and the step benchmark.
+# Unit tests of the engine (one gtest binary per source file), then the step benchmark.
 # Included from engine/CMakeLists.txt; fg_add_test comes from the top-level CMakeLists.txt.
 
 if(FINGERGAIT_TESTS)
@@ -18,11 +18,5 @@ if(FINGERGAIT_TESTS)
   endif()
 endif()
 
-# Cost of one step with the hand in contact, and engine vs bare ODE. Not a ctest test: run
-# build/engine/simulation_bench by hand (a Release build).
-find_package(benchmark QUIET)
-if(benchmark_FOUND)
-  add_executable(simulation_bench simulation_bench.cpp)
-  target_link_libraries(simulation_bench PRIVATE fg_engine benchmark::benchmark)
-  target_compile_definitions(simulation_bench PRIVATE FG_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
-endif()
+# The step benchmark (not a test): bench/bench.cmake.
+include(bench/bench.cmake)

@@ -2,21 +2,21 @@
 // Every section of a task file, read and range-checked together, so that a bad section is
 // reported by every command as it starts (not only by the command that happens to read it):
 // the CLI's and the viewer's asset loading call load_task_sections once and keep the result
-// (app/cli/cli_util.h CliAssets, app/viewer/session.h Session::sections()), which is where their
-// commands take every setting from.
+// (app/cli/cli_util.h CliAssets, app/viewer/session/session.h Session::sections()), which is where
+// their commands take every setting from.
 
 #include <optional>
 
 #include "engine/gait_controller.h"
 #include "engine/perturbation.h"
 #include "engine/task_config.h"
-#include "policy/aggregation.h"
-#include "policy/cycle_library.h"
-#include "policy/cycle_optimizer.h"
-#include "policy/evaluation.h"
-#include "policy/objective.h"
-#include "policy/online_refinement.h"
-#include "policy/value_iteration.h"
+#include "policy/acting/cycle_library.h"
+#include "policy/acting/online_refinement.h"
+#include "policy/core/objective.h"
+#include "policy/learning/aggregation.h"
+#include "policy/learning/cycle_optimizer.h"
+#include "policy/learning/value_iteration.h"
+#include "policy/measuring/evaluation.h"
 
 namespace fg {
 

@@ -14,6 +14,12 @@ target_compile_definitions(train_cli_test PRIVATE FG_CLI_BINARY="$<TARGET_FILE:f
   FG_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 target_include_directories(train_cli_test PRIVATE ${PROJECT_SOURCE_DIR})
 
+# Ctrl+C and SIGTERM: run --trace keeps a complete trace, no command leaves FILE.tmp.PID behind.
+fg_add_test(interrupt_cli_test SOURCES interrupt_cli_test.cpp)
+add_dependencies(interrupt_cli_test fingergait)
+target_compile_definitions(interrupt_cli_test PRIVATE FG_CLI_BINARY="$<TARGET_FILE:fingergait>"
+  FG_REGRESSION_SUITE="${CMAKE_CURRENT_SOURCE_DIR}/regression/suite.json")
+
 # eval / run --policy with the shipped policies (lower bars than the measured ones).
 fg_add_test(eval_cli_test SOURCES eval_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(eval_cli_test fingergait)

@@ -11,7 +11,7 @@
 #include "app/cli/cli_util.h"
 #include "app/cli/policy_option.h"
 #include "engine/assets.h"
-#include "policy/evaluation.h"
+#include "policy/measuring/evaluation.h"
 
 namespace fg::cli {
 

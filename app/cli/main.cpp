@@ -14,10 +14,11 @@
 #include "app/cli/train_command.h"
 #include "engine/asset_error.h"
 #include "engine/assets.h"
-#include "policy/cluster.h"
+#include "engine/interrupt.h"
+#include "policy/cluster/cluster.h"
 
 #ifdef FINGERGAIT_HAVE_VIEWER
-#include "app/viewer/resource_paths.h"
+#include "app/viewer/gl/resource_paths.h"
 #include "app/viewer/view_command.h"
 #endif
 
@@ -89,6 +90,8 @@ int main(int argc, char** argv) {
   // stdout is dropped) and writes files.
   fg::cluster_init(&argc, &argv);
   if (!fg::cluster_leader()) std::cout.rdbuf(nullptr);
+  // Ctrl+C or SIGTERM in any command leaves no half-written output file (FILE.tmp.PID) behind.
+  fg::install_cleanup_on_signals();
   const int status = run_command_line(argc, argv);
   fg::cluster_finalize();
   return status;

@@ -8,9 +8,9 @@
 #include "app/cli/cli_util.h"
 #include "app/cli/goal_options.h"
 #include "engine/assets.h"
-#include "policy/action_file.h"
-#include "policy/cycle_optimizer.h"
-#include "policy/learning_setup.h"
+#include "policy/formats/action_file.h"
+#include "policy/learning/cycle_optimizer.h"
+#include "policy/learning/learning_setup.h"
 
 namespace fg::cli {
 

@@ -1,15 +1,15 @@
 #pragma once
 // The --refine options of run and eval (the pipelined planner's search) and their JSON reports.
-// --policy is loaded with load_policy_or_shipped (policy/policy_file.h).
+// --policy is loaded with load_policy_or_shipped (policy/formats/policy_file.h).
 
 #include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
-#include "policy/cycle_planner.h"
-#include "policy/online_refinement.h"
-#include "policy/policy_file.h"
+#include "policy/acting/cycle_planner.h"
+#include "policy/acting/online_refinement.h"
+#include "policy/formats/policy_file.h"
 
 namespace CLI {
 class App;

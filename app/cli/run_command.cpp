@@ -14,10 +14,11 @@
 #include "engine/assets.h"
 #include "engine/episode.h"
 #include "engine/file_util.h"
+#include "engine/interrupt.h"
 #include "engine/snapshot.h"
-#include "policy/action_file.h"
-#include "policy/policy_controller.h"
-#include "policy/policy_driver.h"
+#include "policy/acting/policy_controller.h"
+#include "policy/acting/policy_driver.h"
+#include "policy/formats/action_file.h"
 
 namespace fg::cli {
 
@@ -107,10 +108,16 @@ int run(const RunOptions& o) {
   // appears only when the run completes.
   std::optional<AtomicFileWriter> trace_file;
   std::string trace;
+  int64_t trace_rows = 0;
   if (!o.trace.empty()) {
     trace_file.emplace(o.trace);
     trace = trace_header();
   }
+  // Whoever stops a long traced run (Ctrl+C, SIGTERM) usually wants what it recorded: the run
+  // ends after the current step and the rows so far become the trace, a complete CSV file. A
+  // second signal ends it at once, leaving nothing. Without a trace there is nothing to keep.
+  std::optional<StopRequest> stop;
+  if (trace_file) stop.emplace();
   constexpr size_t kTraceChunk = 1 << 20;
   const auto start = std::chrono::steady_clock::now();
   const int64_t steps = static_cast<int64_t>(std::llround(o.seconds / assets.world.dt));
@@ -118,6 +125,7 @@ int run(const RunOptions& o) {
   const bool show_progress = ::isatty(STDERR_FILENO) == 1;
   auto next_progress = start + std::chrono::seconds(5);
   for (int64_t i = 0; i < steps; ++i) {
+    if (stop && stop->requested()) break;
     episode.step();
     if (show_progress && (i & 255) == 0 && std::chrono::steady_clock::now() >= next_progress) {
       const double elapsed =
@@ -130,6 +138,7 @@ int run(const RunOptions& o) {
     }
     if (trace_file) {
       append_trace_row(trace, episode);
+      ++trace_rows;
       if (trace.size() >= kTraceChunk) {
         trace_file->append(trace);
         trace.clear();
@@ -142,6 +151,17 @@ int run(const RunOptions& o) {
   if (trace_file) {
     trace_file->append(trace);
     trace_file->commit();
+  }
+  // Stopped: no report on stdout (it would read as a finished run), and the process ends by the
+  // signal so that a shell loop of runs stops too.
+  if (stop && stop->requested()) {
+    const double t = episode.sim().time();
+    std::fprintf(stderr,
+                 "run: interrupted by %s after %.3f of %g simulated s; the trace of those %.3f s "
+                 "(%lld rows) is in %s\n",
+                 signal_name(stop->requested()), t, o.seconds, t,
+                 static_cast<long long>(trace_rows), o.trace.c_str());
+    die_by_signal(stop->requested());
   }
 
   const Simulation& sim = episode.sim();

@@ -15,7 +15,7 @@
 #include "app/cli/cli_util.h"
 #include "app/cli/policy_option.h"
 #include "engine/assets.h"
-#include "policy/soak.h"
+#include "policy/measuring/soak.h"
 
 namespace fg::cli {
 

@@ -11,11 +11,11 @@
 #include "engine/asset_error.h"
 #include "engine/assets.h"
 #include "engine/file_util.h"
-#include "policy/aggregation.h"
-#include "policy/cluster.h"
-#include "policy/library_training.h"
-#include "policy/policy_file.h"
-#include "policy/value_iteration.h"
+#include "policy/cluster/cluster.h"
+#include "policy/formats/policy_file.h"
+#include "policy/learning/aggregation.h"
+#include "policy/learning/library_training.h"
+#include "policy/learning/value_iteration.h"
 
 namespace fg::cli {
 
@@ -56,7 +56,8 @@ void clear_stale_temp_files(const std::string& out) {
   }
 }
 
-// `train --aggregate BASE`: DAgger rounds on top of a trained policy (policy/aggregation.h).
+// `train --aggregate BASE`: DAgger rounds on top of a trained policy
+// (policy/learning/aggregation.h).
 int aggregate(const TrainOptions& o) {
   if (cluster_size() > 1)
     throw std::invalid_argument("train --aggregate: runs in one process; start it without mpirun");
@@ -64,8 +65,8 @@ int aggregate(const TrainOptions& o) {
   const Assets& assets = loaded.assets;
   const TaskSections& sections = loaded.sections;
   const PolicyFile base = load_policy_file(o.aggregate, assets, sections);
-  // The error reading a missing "aggregate" section gives (policy/aggregation.cpp); the typed
-  // sections hold it only when the task file has it.
+  // The error reading a missing "aggregate" section gives (policy/learning/aggregation.cpp); the
+  // typed sections hold it only when the task file has it.
   if (!sections.aggregation)
     throw AssetError(assets.task->config().source_file, "aggregate", "missing required field");
   AggregationParams params = *sections.aggregation;
@@ -169,9 +170,11 @@ nlohmann::json library_run_settings(const TrainOptions& o, const PolicyFile& bas
       {"goals_per_round", p.goals_per_round},
       {"sequential_rounds", p.sequential_rounds},
       {"goals_per_sequence", p.goals_per_sequence},
+      {"training_fallback_margin", p.fallback_margin},
+      {"training_max_distance", p.max_distance},
       {"scoring",
        {c.k, c.position_weight, c.distance_cost, c.drop_cost, c.position_slack, c.position_cost,
-        c.depth, c.beam, c.fallback_margin}},
+        c.depth, c.beam}},
       {"planner", {r.generations, r.lambda, r.sigma, r.seed, r.rollouts_per_second, r.neighbours}}};
 }
 
@@ -185,8 +188,8 @@ nlohmann::json stage_json(const LibraryStage& s) {
 }
 
 // `train --library BASE`: grows a cycle library on top of a trained policy
-// (policy/library_training.h). The checkpoint is the policy so far with the stages done, saved
-// after every stage.
+// (policy/learning/library_training.h). The checkpoint is the policy so far with the stages done,
+// saved after every stage.
 int grow_library(const TrainOptions& o) {
   if (cluster_size() > 1)
     throw std::invalid_argument("train --library: runs in one process; start it without mpirun");

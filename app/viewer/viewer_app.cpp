@@ -15,18 +15,18 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
-#include "app/viewer/demo_driver.h"
-#include "app/viewer/frame_capture.h"
-#include "app/viewer/frame_profile.h"
-#include "app/viewer/panel.h"
-#include "app/viewer/renderer.h"
-#include "app/viewer/resource_paths.h"
-#include "app/viewer/scene.h"
-#include "app/viewer/session.h"
-#include "app/viewer/settings.h"
-#include "app/viewer/shortcuts.h"
-#include "app/viewer/sim_clock.h"
-#include "app/viewer/window.h"
+#include "app/viewer/gl/frame_capture.h"
+#include "app/viewer/gl/renderer.h"
+#include "app/viewer/gl/resource_paths.h"
+#include "app/viewer/gl/window.h"
+#include "app/viewer/interaction/shortcuts.h"
+#include "app/viewer/panel/panel.h"
+#include "app/viewer/session/demo_driver.h"
+#include "app/viewer/session/frame_profile.h"
+#include "app/viewer/session/scene.h"
+#include "app/viewer/session/session.h"
+#include "app/viewer/session/settings.h"
+#include "app/viewer/session/sim_clock.h"
 #include "engine/assets.h"
 
 namespace fg::viewer {

@@ -1,4 +1,4 @@
-#include "policy/cycle_library.h"
+#include "policy/acting/cycle_library.h"
 
 #include <algorithm>
 #include <atomic>
@@ -47,6 +47,7 @@ CycleLibraryParams load_cycle_library_params(const TaskConfig& task) {
   p.k = static_cast<int>(l.at("k").integer_in(1, 1024));
   p.position_weight = l.at("position_weight").number_in(0, 1e5);
   p.distance_cost = l.at("distance_cost").number_in(0, 1e3);
+  p.max_distance = l.at("max_distance").number_in(0, 1e6);
   p.drop_cost = l.at("drop_cost").number_in(0, 1e6);
   p.position_slack = l.at("position_slack").number_in(0, 1);
   p.position_cost = l.at("position_cost").number_in(0, 1e6);
@@ -66,6 +67,8 @@ LibraryTrainingParams load_library_training_params(const TaskConfig& task) {
   p.goals_per_round = static_cast<int>(l.at("goals_per_round").integer_in(1, 100000));
   p.sequential_rounds = static_cast<int>(l.at("sequential_rounds").integer_in(0, 1000));
   p.goals_per_sequence = static_cast<int>(l.at("goals_per_sequence").integer_in(1, 100000));
+  p.fallback_margin = l.at("training_fallback_margin").number_in(-1e6, 10);
+  p.max_distance = l.at("training_max_distance").number_in(0, 1e6);
   return p;
 }
 
@@ -195,8 +198,10 @@ const std::vector<std::pair<double, size_t>>& CycleLibrary::successors(const Ind
   std::atomic<const Index::Neighbours*>& slot = index.successors[i];
   if (const Index::Neighbours* known = slot.load(std::memory_order_acquire)) return *known;
   const CycleRecord& r = records_[i];
-  auto found =
-      std::make_unique<const Index::Neighbours>(nearest(index, r.q_end, r.position + r.shift));
+  const Index::Neighbours near = nearest(index, r.q_end, r.position + r.shift);
+  // Kept as long as the library: k entries, not the capacity of the radius search that found
+  // them (about 4 KiB a record, 0.5 GB of a ball soak's hour).
+  auto found = std::make_unique<const Index::Neighbours>(near.begin(), near.end());
   const Index::Neighbours* expected = nullptr;
   if (slot.compare_exchange_strong(expected, found.get(), std::memory_order_acq_rel))
     return *found.release();
@@ -287,6 +292,7 @@ std::optional<size_t> CycleLibrary::choose(const JointVector& q, const ObjectSta
   std::vector<double> best;
   std::vector<Node> level;
   for (const auto& [distance, i] : nearest(*tree, q, s.position)) {
+    if (distance > p.max_distance && !level.empty()) break;
     level.push_back(extend(roots.size(), i, distance, 0, s.orientation, s.position));
     roots.push_back(i);
     best.push_back(level.back().cost);
@@ -302,6 +308,7 @@ std::optional<size_t> CycleLibrary::choose(const JointVector& q, const ObjectSta
       if (records_[n.record].dropped) continue;
       ++expanded;
       for (const auto& [distance, i] : successors(*tree, n.record)) {
+        if (distance > p.max_distance) break;
         next.push_back(extend(n.root, i, distance, n.risk, n.orientation, n.position));
         best[n.root] = std::min(best[n.root], next.back().cost);
       }

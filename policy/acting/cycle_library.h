@@ -7,7 +7,7 @@
 // (followed by the best recorded cycle from where it ends) land the object nearest its goal:
 // a choice among real outcomes rather than an average of actions from different grasps, and
 // no simulation at query time. Every cycle any episode runs is a valid record, so the library
-// grows from the policy's own episodes (policy/library_training.h).
+// grows from the policy's own episodes (policy/learning/library_training.h).
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -59,6 +59,10 @@ struct CycleLibraryParams {
   /// Cost per unit of start-state distance: a record predicts less well the farther its start
   /// (measured: the rotation of the same poses differs by about 0.2 rad per unit).
   double distance_cost = 0.3;
+  /// Start-state distance beyond which a record is not replayed (the nearest record always
+  /// may be): far from its start a recorded cycle predicts nothing, and a sequence chosen for a
+  /// far record's good outcome is where drops came from.
+  double max_distance = 1e6;
   /// Cost of a cycle that dropped the object.
   double drop_cost = 10;
   /// Position error allowed before it costs, and its cost per metre beyond.
@@ -74,7 +78,7 @@ struct CycleLibraryParams {
   double fallback_margin = -1e6;
   /// Where choose() gives no record and the object is within this many goal tolerances
   /// (Task::goal_ratio), the hand keeps its pose for a cycle instead of running the k-NN's
-  /// action (policy/policy_controller.h; 0: never).
+  /// action (policy/acting/policy_controller.h; 0: never).
   double stay_ratio = 0;
 };
 
@@ -91,6 +95,11 @@ struct LibraryTrainingParams {
   /// learns to start from a hand holding the ball at an earlier goal.
   int sequential_rounds = 0;
   int goals_per_sequence = 10;
+  /// The rounds' fallback_margin and max_distance (CycleLibraryParams), in place of the
+  /// scoring ones: with a margin of 0 a round explores, running the k-NN's untried action where
+  /// no record is predicted to help, and its cycle becomes a record.
+  double fallback_margin = -1e6;
+  double max_distance = 1e6;
 };
 
 /// Reads the "library" section's scoring numbers; throws AssetError naming the field.

@@ -1,7 +1,7 @@
-// The cycle library (policy/cycle_library.cpp): the choice is the recorded outcome nearest the
-// goal (looking further ahead when asked), a drop costs, and an episode's records chain end to
+// The cycle library (policy/acting/cycle_library.cpp): the choice is the recorded outcome nearest
+// the goal (looking further ahead when asked), a drop costs, and an episode's records chain end to
 // start.
-#include "policy/cycle_library.h"
+#include "policy/acting/cycle_library.h"
 
 #include <gtest/gtest.h>
 
@@ -144,6 +144,50 @@ TEST(CycleLibrary, NoChoiceWhenNoRecordIsPredictedToMakeProgress) {
   p.fallback_margin = -1e6;
   library.set_params(p);
   EXPECT_TRUE(library.choose(JointVector::Zero(), ObjectState{}, rotation_goal(0.5)));
+}
+
+// A record farther than max_distance is not replayed, however good its outcome, unless it is
+// the nearest the library has.
+TEST(CycleLibrary, ARecordBeyondTheMaxDistanceIsNotReplayed) {
+  CycleLibraryParams p = one_step(8);
+  p.distance_cost = 0;
+  JointVector far = JointVector::Zero();
+  far[3] = 1.0;
+  for (double max_distance : {2.0, 0.5}) {
+    p.max_distance = max_distance;
+    CycleLibrary library(p);
+    library.add(record_at(far, about_z(0.6), 1));
+    library.add(record_at(JointVector::Zero(), about_z(0.3), 2));
+    EXPECT_EQ(library.choose(JointVector::Zero(), ObjectState{}, rotation_goal(0.6)),
+              max_distance > 1 ? 0u : 1u)
+        << "max_distance " << max_distance;
+  }
+  CycleLibrary only_far(p);
+  only_far.add(record_at(far, about_z(0.6), 1));
+  EXPECT_EQ(only_far.choose(JointVector::Zero(), ObjectState{}, rotation_goal(0.6)), 0u);
+}
+
+// Nor does a sequence go on through a successor that far from where its cycle ended.
+TEST(CycleLibrary, ASuccessorBeyondTheMaxDistanceEndsTheSequence) {
+  JointVector other = JointVector::Zero(), beyond = JointVector::Zero();
+  other[5] = 1.0;
+  beyond[5] = 1.0;
+  beyond[6] = 1.0;
+  CycleRecord away = record_at(JointVector::Zero(), about_z(-0.1), 1);
+  away.q_end = other;
+  const CycleRecord partial = record_at(JointVector::Zero(), about_z(0.2), 2);
+  const CycleRecord big = record_at(beyond, about_z(0.6), 3);
+  for (double max_distance : {2.0, 0.5}) {
+    CycleLibraryParams p = one_step(3);
+    p.depth = 2;
+    p.distance_cost = 0;
+    p.max_distance = max_distance;
+    CycleLibrary library(p);
+    for (const CycleRecord& r : {away, partial, big}) library.add(r);
+    EXPECT_EQ(library.choose(JointVector::Zero(), ObjectState{}, rotation_goal(0.5)),
+              max_distance > 1 ? 0u : 1u)
+        << "max_distance " << max_distance;
+  }
 }
 
 TEST(CycleLibrary, PositionBeyondTheSlackCosts) {

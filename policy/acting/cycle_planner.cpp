@@ -1,11 +1,11 @@
-#include "policy/cycle_planner.h"
+#include "policy/acting/cycle_planner.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 
-#include "policy/policy_controller.h"
-#include "policy/policy_state.h"
+#include "policy/acting/policy_controller.h"
+#include "policy/core/policy_state.h"
 
 namespace fg {
 

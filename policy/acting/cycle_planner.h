@@ -24,10 +24,10 @@
 
 #include "engine/assets.h"
 #include "engine/episode.h"
-#include "policy/learning_setup.h"
-#include "policy/online_refinement.h"
-#include "policy/policy_file.h"
-#include "policy/rollout_pool.h"
+#include "policy/acting/online_refinement.h"
+#include "policy/core/rollout_pool.h"
+#include "policy/formats/policy_file.h"
+#include "policy/learning/learning_setup.h"
 
 namespace fg {
 

@@ -1,13 +1,13 @@
-// The pipelined planner (policy/cycle_planner.cpp) on the ball with the shipped policy: the
+// The pipelined planner (policy/acting/cycle_planner.cpp) on the ball with the shipped policy: the
 // plan for cycle 1 equals a synchronous refinement from the state cycle 0 is predicted to end
 // in, for any thread count; a plan that is not ready falls back to the stored action and is
 // counted; a partial (budget-cut) plan that beats the stored prediction is used.
-#include "policy/cycle_planner.h"
+#include "policy/acting/cycle_planner.h"
 
 #include <gtest/gtest.h>
 
-#include "policy/policy_controller.h"
-#include "policy/policy_state.h"
+#include "policy/acting/policy_controller.h"
+#include "policy/core/policy_state.h"
 
 namespace fg {
 namespace {

@@ -1,4 +1,4 @@
-#include "policy/knn_policy.h"
+#include "policy/acting/knn_policy.h"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "engine/check.h"
-#include "policy/policy_state.h"
-#include "policy/pose_basis.h"
+#include "policy/core/policy_state.h"
+#include "policy/core/pose_basis.h"
 
 namespace fg {
 

@@ -1,5 +1,5 @@
 // k-NN interpolation (paper §4) on hand-made data.
-#include "policy/knn_policy.h"
+#include "policy/acting/knn_policy.h"
 
 #include <gtest/gtest.h>
 

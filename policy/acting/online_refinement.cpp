@@ -1,13 +1,13 @@
-#include "policy/online_refinement.h"
+#include "policy/acting/online_refinement.h"
 
 #include <algorithm>
 #include <memory>
 #include <random>
 
 #include "engine/json_reader.h"
-#include "policy/cycle_optimizer.h"
-#include "policy/policy_controller.h"
-#include "policy/policy_state.h"
+#include "policy/acting/policy_controller.h"
+#include "policy/core/policy_state.h"
+#include "policy/learning/cycle_optimizer.h"
 #include "policy/task_sections.h"
 
 namespace fg {

@@ -13,9 +13,9 @@
 #include "engine/assets.h"
 #include "engine/episode.h"
 #include "engine/json_reader.h"
-#include "policy/learning_setup.h"
-#include "policy/policy_file.h"
-#include "policy/rollout_pool.h"
+#include "policy/core/rollout_pool.h"
+#include "policy/formats/policy_file.h"
+#include "policy/learning/learning_setup.h"
 
 namespace fg {
 

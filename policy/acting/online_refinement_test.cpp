@@ -1,7 +1,7 @@
-// Online refinement (policy/online_refinement.cpp) with the shipped knob policy: the refined
+// Online refinement (policy/acting/online_refinement.cpp) with the shipped knob policy: the refined
 // action is never predicted worse than the policy's own, and the answer does not depend on the
 // number of threads searching.
-#include "policy/online_refinement.h"
+#include "policy/acting/online_refinement.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 #include <fstream>
 
 #include "engine/asset_error.h"
-#include "policy/policy_controller.h"
+#include "policy/acting/policy_controller.h"
 
 namespace fg {
 namespace {

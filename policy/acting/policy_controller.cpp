@@ -1,6 +1,6 @@
-#include "policy/policy_controller.h"
+#include "policy/acting/policy_controller.h"
 
-#include "policy/policy_state.h"
+#include "policy/core/policy_state.h"
 
 namespace fg {
 

@@ -1,12 +1,12 @@
 #pragma once
 // Policy-driven episodes: at the start of every cycle the policy maps the state to an action,
-// the recorded cycle its library chooses (policy/cycle_library.h), a cycle that keeps the pose
-// near the goal, or the k-NN's goal-relative action decoded with the basis the policy was
+// the recorded cycle its library chooses (policy/acting/cycle_library.h), a cycle that keeps the
+// pose near the goal, or the k-NN's goal-relative action decoded with the basis the policy was
 // trained with.
 
 #include "engine/episode.h"
-#include "policy/policy_file.h"
-#include "policy/rollout.h"
+#include "policy/core/rollout.h"
+#include "policy/formats/policy_file.h"
 
 namespace fg {
 

@@ -1,7 +1,7 @@
-// The stored action (policy/policy_controller.cpp): the library's recorded cycle when it has
+// The stored action (policy/acting/policy_controller.cpp): the library's recorded cycle when it has
 // one predicted to make progress; when it abstains, a cycle that stays near the goal and the
 // k-NN's action elsewhere.
-#include "policy/policy_controller.h"
+#include "policy/acting/policy_controller.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
-#include "policy/policy_driver.h"
+#include "policy/acting/policy_driver.h"
 
-#include "policy/policy_controller.h"
+#include "policy/acting/policy_controller.h"
 #include "policy/task_sections.h"
 
 namespace fg {

@@ -1,15 +1,15 @@
 #pragma once
 // The one way run, eval and the viewer drive an episode with a policy: its stored actions as
-// they are, or, when refinement is on, the pipelined planner (policy/cycle_planner.h) that
+// they are, or, when refinement is on, the pipelined planner (policy/acting/cycle_planner.h) that
 // refines the next cycle's action on worker threads while the current cycle executes.
 
 #include <memory>
 
 #include "engine/episode.h"
-#include "policy/cycle_planner.h"
-#include "policy/learning_setup.h"
-#include "policy/online_refinement.h"
-#include "policy/policy_file.h"
+#include "policy/acting/cycle_planner.h"
+#include "policy/acting/online_refinement.h"
+#include "policy/formats/policy_file.h"
+#include "policy/learning/learning_setup.h"
 
 namespace fg {
 

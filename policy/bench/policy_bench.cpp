@@ -7,11 +7,11 @@
 #include <optional>
 #include <random>
 
-#include "policy/knn_policy.h"
-#include "policy/learning_setup.h"
-#include "policy/policy_file.h"
-#include "policy/policy_state.h"
-#include "policy/rollout_pool.h"
+#include "policy/acting/knn_policy.h"
+#include "policy/core/policy_state.h"
+#include "policy/core/rollout_pool.h"
+#include "policy/formats/policy_file.h"
+#include "policy/learning/learning_setup.h"
 
 namespace fg {
 namespace {
@@ -138,7 +138,7 @@ std::optional<PolicyFile> shipped_ball_with_library(benchmark::State& state) {
   return std::nullopt;
 }
 
-// The shipped ball policy's choice among its recorded cycles (policy/cycle_library.h) from
+// The shipped ball policy's choice among its recorded cycles (policy/acting/cycle_library.h) from
 // states its records started in (joints moved by 0.05 rad, the ball turned), for goals 60
 // degrees away: what every ball cycle pays when the policy has a library.
 void BM_ShippedBallLibraryChoice(benchmark::State& state) {

@@ -1,4 +1,4 @@
-#include "policy/cluster.h"
+#include "policy/cluster/cluster.h"
 
 #include <algorithm>
 #include <chrono>

@@ -1,4 +1,4 @@
-#include "policy/objective.h"
+#include "policy/core/objective.h"
 
 #include <algorithm>
 #include <cmath>

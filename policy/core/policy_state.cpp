@@ -1,4 +1,4 @@
-#include "policy/policy_state.h"
+#include "policy/core/policy_state.h"
 
 namespace fg {
 

@@ -1,4 +1,4 @@
-#include "policy/pose_basis.h"
+#include "policy/core/pose_basis.h"
 
 #include <stdexcept>
 

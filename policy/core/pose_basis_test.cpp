@@ -1,5 +1,5 @@
 // PCA of natural poses (paper §4.6) checked on poses with a known structure.
-#include "policy/pose_basis.h"
+#include "policy/core/pose_basis.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "policy/rollout.h"
+#include "policy/core/rollout.h"
 
 #include <algorithm>
 #include <cmath>

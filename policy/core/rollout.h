@@ -7,8 +7,8 @@
 
 #include "engine/gait_controller.h"
 #include "engine/simulation.h"
-#include "policy/objective.h"
-#include "policy/pose_basis.h"
+#include "policy/core/objective.h"
+#include "policy/core/pose_basis.h"
 
 namespace fg {
 

@@ -1,10 +1,10 @@
-#include "policy/rollout_pool.h"
+#include "policy/core/rollout_pool.h"
 
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
 
-#include "policy/cluster.h"
+#include "policy/cluster/cluster.h"
 
 namespace fg {
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "engine/assets.h"
-#include "policy/rollout.h"
+#include "policy/core/rollout.h"
 
 namespace fg {
 

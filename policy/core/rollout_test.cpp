@@ -1,13 +1,13 @@
-// One simulated cycle (policy/rollout.cpp): the hold check after the goal is reached and the
+// One simulated cycle (policy/core/rollout.cpp): the hold check after the goal is reached and the
 // look-ahead that counts a ball flung by the release as a drop.
-#include "policy/rollout.h"
+#include "policy/core/rollout.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "engine/episode.h"
-#include "policy/learning_setup.h"
+#include "policy/learning/learning_setup.h"
 
 namespace fg {
 namespace {

@@ -1,4 +1,4 @@
-#include "policy/action_file.h"
+#include "policy/formats/action_file.h"
 
 #include <sstream>
 

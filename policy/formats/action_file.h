@@ -9,7 +9,7 @@
 
 #include "engine/gait_controller.h"
 #include "engine/hand_model.h"
-#include "policy/pose_basis.h"
+#include "policy/core/pose_basis.h"
 
 namespace fg {
 

@@ -1,4 +1,4 @@
-#include "policy/cycle_codec.h"
+#include "policy/formats/cycle_codec.h"
 
 #include <zlib.h>
 

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "policy/cycle_library.h"
+#include "policy/acting/cycle_library.h"
 
 namespace fg {
 

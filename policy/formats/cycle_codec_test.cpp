@@ -1,6 +1,6 @@
-// The cycles file (policy/cycle_codec.cpp): records read back exactly, whether or not they
+// The cycles file (policy/formats/cycle_codec.cpp): records read back exactly, whether or not they
 // start where the record before ended; a bad or corrupt file is refused with a line naming it.
-#include "policy/cycle_codec.h"
+#include "policy/formats/cycle_codec.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "policy/policy_file.h"
+#include "policy/formats/policy_file.h"
 
 #include <zlib.h>
 
@@ -14,7 +14,7 @@
 #include "engine/file_util.h"
 #include "engine/json_reader.h"
 #include "engine/snapshot.h"
-#include "policy/cycle_codec.h"
+#include "policy/formats/cycle_codec.h"
 #include "policy/task_sections.h"
 
 namespace fg {
@@ -107,11 +107,14 @@ uint64_t asset_hash(const Assets& assets) {
   // The task file as canonical JSON without the usage-only sections.
   nlohmann::json task = assets.task->config().document;
   for (const char* section : kUnhashedTaskSections) task.erase(section);
-  // When a hold at the goal ends does not change what a policy maps states to: value
-  // iteration's rollouts end as soon as a hold begins (policy/rollout.cpp). Aggregation and
-  // library episodes do hold and resume, so a retrain after changing it may differ; a trained
-  // policy stays valid.
-  if (task.contains("controller")) task["controller"].erase("resume_ratio");
+  // When a hold at the goal ends and how the hand holds do not change what a policy maps states
+  // to: value iteration's rollouts end as soon as a hold begins (policy/core/rollout.cpp).
+  // Aggregation and library episodes do hold and resume, so a retrain after changing them may
+  // differ; a trained policy stays valid.
+  if (task.contains("controller")) {
+    task["controller"].erase("resume_ratio");
+    task["controller"].erase("hold_in_place");
+  }
   // What the task asks (its goal range and tolerances) is a question put to the policy, not part
   // of what it learned.
   for (const std::string& field : assets.task->asked_fields()) {

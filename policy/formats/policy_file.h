@@ -11,9 +11,9 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/assets.h"
-#include "policy/cycle_library.h"
-#include "policy/knn_policy.h"
-#include "policy/pose_basis.h"
+#include "policy/acting/cycle_library.h"
+#include "policy/acting/knn_policy.h"
+#include "policy/core/pose_basis.h"
 
 namespace fg {
 
@@ -40,7 +40,7 @@ uint64_t asset_hash(const Assets& assets);
 void save_policy_file(const std::string& path, const PolicyFile& p);
 
 /// The cycles file written beside a policy file: `<name>.cycles` for `<name>.json`, else
-/// `<path>.cycles` (policy/cycle_codec.h).
+/// `<path>.cycles` (policy/formats/cycle_codec.h).
 std::string cycles_file_path(const std::string& policy_path);
 
 /// Removes a policy file and its cycles file, where they exist.

@@ -1,5 +1,5 @@
 // Policy files: round trip, and each kind of corruption refused with a message naming it.
-#include "policy/policy_file.h"
+#include "policy/formats/policy_file.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -265,6 +265,12 @@ TEST_F(PolicyFileTest, TheAskedFieldsAreNotHashed) {
               t["goal"]["default_pos"] = {0, 0, 0};
               t["controller"]["goal_tolerance_rotation"] = 0.3;
               t["controller"]["goal_tolerance_position"] = 0.005;
+            }),
+            shipped);
+  // Nor when a hold ends and how the hand holds (rollouts end when a hold begins).
+  EXPECT_EQ(hash_with([](nlohmann::json& t) {
+              t["controller"]["resume_ratio"] = 3.0;
+              t["controller"]["hold_in_place"] = true;
             }),
             shipped);
   EXPECT_NE(hash_with([](nlohmann::json& t) { t["object"]["mass"] = 0.07; }), shipped);

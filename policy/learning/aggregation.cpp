@@ -1,4 +1,4 @@
-#include "policy/aggregation.h"
+#include "policy/learning/aggregation.h"
 
 #include <chrono>
 #include <cmath>
@@ -7,9 +7,9 @@
 #include "engine/episode.h"
 #include "engine/file_util.h"
 #include "engine/json_reader.h"
-#include "policy/policy_state.h"
+#include "policy/core/policy_state.h"
+#include "policy/learning/value_iteration.h"
 #include "policy/task_sections.h"
-#include "policy/value_iteration.h"
 
 namespace fg {
 

@@ -17,10 +17,10 @@
 #include <vector>
 
 #include "engine/assets.h"
-#include "policy/evaluation.h"
-#include "policy/learning_setup.h"
-#include "policy/online_refinement.h"
-#include "policy/policy_file.h"
+#include "policy/acting/online_refinement.h"
+#include "policy/formats/policy_file.h"
+#include "policy/learning/learning_setup.h"
+#include "policy/measuring/evaluation.h"
 
 namespace fg {
 

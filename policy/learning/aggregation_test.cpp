@@ -1,7 +1,7 @@
-// Dataset aggregation (policy/aggregation.cpp): a doomed state keeps its drop-penalty value
-// through a checkpoint round trip, and one goal's episode adds labelled states that the
+// Dataset aggregation (policy/learning/aggregation.cpp): a doomed state keeps its drop-penalty
+// value through a checkpoint round trip, and one goal's episode adds labelled states that the
 // policy then holds, the same for any thread count.
-#include "policy/aggregation.h"
+#include "policy/learning/aggregation.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "policy/cmaes.h"
+#include "policy/learning/cmaes.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "policy/cycle_optimizer.h"
+#include "policy/learning/cycle_optimizer.h"
 
 #include "engine/json_reader.h"
 

@@ -6,10 +6,10 @@
 #include <string>
 
 #include "engine/assets.h"
-#include "policy/cmaes.h"
-#include "policy/pose_basis.h"
-#include "policy/rollout.h"
-#include "policy/rollout_pool.h"
+#include "policy/core/pose_basis.h"
+#include "policy/core/rollout.h"
+#include "policy/core/rollout_pool.h"
+#include "policy/learning/cmaes.h"
 
 namespace fg {
 

@@ -1,10 +1,10 @@
 // One optimised cycle on the real tasks (issue: knob ±90°, ball 45°) and determinism of the
 // parallel evaluation.
-#include "policy/cycle_optimizer.h"
+#include "policy/learning/cycle_optimizer.h"
 
 #include <gtest/gtest.h>
 
-#include "policy/learning_setup.h"
+#include "policy/learning/learning_setup.h"
 
 namespace fg {
 namespace {

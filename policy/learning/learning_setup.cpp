@@ -1,9 +1,9 @@
-#include "policy/learning_setup.h"
+#include "policy/learning/learning_setup.h"
 
 #include <stdexcept>
 
 #include "engine/asset_error.h"
-#include "policy/evaluation.h"
+#include "policy/measuring/evaluation.h"
 #include "policy/task_sections.h"
 
 namespace fg {

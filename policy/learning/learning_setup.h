@@ -3,9 +3,9 @@
 // controller and objective settings of a rollout, and the optimiser's settings.
 
 #include "engine/assets.h"
-#include "policy/cycle_optimizer.h"
-#include "policy/pose_basis.h"
-#include "policy/rollout.h"
+#include "policy/core/pose_basis.h"
+#include "policy/core/rollout.h"
+#include "policy/learning/cycle_optimizer.h"
 
 namespace fg {
 

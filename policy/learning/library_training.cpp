@@ -1,4 +1,4 @@
-#include "policy/library_training.h"
+#include "policy/learning/library_training.h"
 
 #include <algorithm>
 #include <atomic>
@@ -49,11 +49,13 @@ LibraryStage LibraryTrainer::run_stage(int stage, PolicyFile& policy) const {
   std::vector<Goal> goals;
   for (int i = 0; i < goal_count; ++i) goals.push_back(assets_.task->sample_goal(rng));
   const EvalParams eval = sections_.eval;
-  // Training episodes never stay (policy/policy_controller.h): a cycle that stays runs the
+  // Training episodes never stay (policy/acting/policy_controller.h): a cycle that stays runs the
   // targets of the state it started from, which mean nothing from another state, so it is no
   // record to replay (measured: a library grown with stays did worse, README).
   CycleLibraryParams acting = policy.library.params();
   acting.stay_ratio = 0;
+  acting.fallback_margin = params_.fallback_margin;
+  acting.max_distance = params_.max_distance;
   policy.library.set_params(acting);
   // The base and planner stages run the base policy's k-NN actions (the planner refines them);
   // the rounds run the library grown so far.

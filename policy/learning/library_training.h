@@ -1,7 +1,7 @@
 #pragma once
-// Growing a cycle library (policy/cycle_library.h; `train --library BASE`, beyond the paper).
-// Every cycle an episode runs is a true record of what those poses do from that state, so the
-// library needs no teacher to label it: it starts from the cycles of the base policy's stored
+// Growing a cycle library (policy/acting/cycle_library.h; `train --library BASE`, beyond the
+// paper). Every cycle an episode runs is a true record of what those poses do from that state, so
+// the library needs no teacher to label it: it starts from the cycles of the base policy's stored
 // actions and of the pipelined planner, then runs rounds of episodes with the library itself,
 // each adding its cycles where the library's own choices lead (as dataset aggregation does,
 // Ross et al. 2011, but with the outcomes the episodes measured instead of searched labels).
@@ -14,9 +14,9 @@
 #include <string>
 
 #include "engine/assets.h"
-#include "policy/cycle_library.h"
-#include "policy/evaluation.h"
-#include "policy/policy_file.h"
+#include "policy/acting/cycle_library.h"
+#include "policy/formats/policy_file.h"
+#include "policy/measuring/evaluation.h"
 #include "policy/task_sections.h"
 
 namespace fg {

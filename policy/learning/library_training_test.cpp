@@ -1,11 +1,11 @@
-// Growing a cycle library (policy/library_training.cpp): every stage adds the cycles its
+// Growing a cycle library (policy/learning/library_training.cpp): every stage adds the cycles its
 // episodes ran, the rounds run the library's own recorded poses, the records chain end to
 // start within an episode, and the result is the same for any thread count.
-#include "policy/library_training.h"
+#include "policy/learning/library_training.h"
 
 #include <gtest/gtest.h>
 
-#include "policy/policy_controller.h"
+#include "policy/acting/policy_controller.h"
 
 namespace fg {
 namespace {

@@ -1,13 +1,13 @@
-#include "policy/value_iteration.h"
+#include "policy/learning/value_iteration.h"
 
 #include <chrono>
 #include <random>
 
 #include "engine/file_util.h"
 #include "engine/json_reader.h"
-#include "policy/cycle_optimizer.h"
-#include "policy/policy_controller.h"
-#include "policy/policy_file.h"
+#include "policy/acting/policy_controller.h"
+#include "policy/formats/policy_file.h"
+#include "policy/learning/cycle_optimizer.h"
 
 namespace fg {
 

@@ -15,9 +15,9 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/assets.h"
-#include "policy/knn_policy.h"
-#include "policy/learning_setup.h"
-#include "policy/rollout_pool.h"
+#include "policy/acting/knn_policy.h"
+#include "policy/core/rollout_pool.h"
+#include "policy/learning/learning_setup.h"
 
 namespace fg {
 
@@ -101,7 +101,7 @@ class ValueIteration {
   KnnPolicy policy(const TrainingRun& run) const;
   /// Mean value of the visited states.
   static double mean_value(const TrainingRun& run);
-  /// Splits each generation's candidates over the ranks of the MPI job (policy/cluster.h):
+  /// Splits each generation's candidates over the ranks of the MPI job (policy/cluster/cluster.h):
   /// every rank runs the same steps and gets the same results as one process.
   void distribute_over_ranks() { pool_.distribute_over_ranks(true); }
 

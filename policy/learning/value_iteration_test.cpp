@@ -1,5 +1,5 @@
 // Value iteration on a tiny problem with a known optimum, and the training run's persistence.
-#include "policy/value_iteration.h"
+#include "policy/learning/value_iteration.h"
 
 #include <filesystem>
 #include <fstream>

@@ -1,4 +1,4 @@
-#include "policy/evaluation.h"
+#include "policy/measuring/evaluation.h"
 
 #include <algorithm>
 #include <atomic>
@@ -11,9 +11,9 @@
 #include "engine/episode.h"
 #include "engine/json_reader.h"
 #include "engine/snapshot.h"
-#include "policy/cluster.h"
-#include "policy/policy_controller.h"
-#include "policy/policy_driver.h"
+#include "policy/acting/policy_controller.h"
+#include "policy/acting/policy_driver.h"
+#include "policy/cluster/cluster.h"
 #include "policy/task_sections.h"
 
 namespace fg {

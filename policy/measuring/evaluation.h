@@ -9,11 +9,11 @@
 #include "engine/assets.h"
 #include "engine/episode.h"
 #include "engine/perturbation.h"
-#include "policy/cycle_library.h"
-#include "policy/cycle_planner.h"
-#include "policy/online_refinement.h"
-#include "policy/policy_driver.h"
-#include "policy/policy_file.h"
+#include "policy/acting/cycle_library.h"
+#include "policy/acting/cycle_planner.h"
+#include "policy/acting/online_refinement.h"
+#include "policy/acting/policy_driver.h"
+#include "policy/formats/policy_file.h"
 
 namespace fg {
 

@@ -1,6 +1,6 @@
-// Eval bookkeeping (policy/evaluation.cpp): goals met at the start are counted apart and left
-// out of the non-trivial success rate; a sequence's streaks.
-#include "policy/evaluation.h"
+// Eval bookkeeping (policy/measuring/evaluation.cpp): goals met at the start are counted apart and
+// left out of the non-trivial success rate; a sequence's streaks.
+#include "policy/measuring/evaluation.h"
 
 #include <gtest/gtest.h>
 

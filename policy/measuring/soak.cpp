@@ -1,9 +1,9 @@
-#include "policy/soak.h"
+#include "policy/measuring/soak.h"
 
 #include <random>
 
 #include "engine/episode.h"
-#include "policy/policy_driver.h"
+#include "policy/acting/policy_driver.h"
 #include "policy/task_sections.h"
 
 namespace fg {

@@ -9,7 +9,7 @@
 #include <functional>
 #include <vector>
 
-#include "policy/evaluation.h"
+#include "policy/measuring/evaluation.h"
 
 namespace fg {
 

@@ -1,6 +1,6 @@
-// Soak runs (policy/soak.cpp): totals add up, samples come in order, a drop puts the object
-// back and the run goes on, and the same seed gives the same run.
-#include "policy/soak.h"
+// Soak runs (policy/measuring/soak.cpp): totals add up, samples come in order, a drop puts the
+// object back and the run goes on, and the same seed gives the same run.
+#include "policy/measuring/soak.h"
 
 #include <gtest/gtest.h>
 

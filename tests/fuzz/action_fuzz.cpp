@@ -4,7 +4,7 @@
 
 #include "engine/assets.h"
 #include "engine/hand_model.h"
-#include "policy/action_file.h"
+#include "policy/formats/action_file.h"
 #include "tests/fuzz/fuzz_util.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

@@ -2,7 +2,7 @@
 // OUT.checkpoint.json of `fingergait train --aggregate`, read by --resume). A refusal is an
 // AssetError; anything else is a finding.
 
-#include "policy/aggregation.h"
+#include "policy/learning/aggregation.h"
 #include "tests/fuzz/fuzz_util.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

@@ -28,7 +28,7 @@
 #include "engine/episode.h"
 #include "engine/ode_runtime.h"
 #include "engine/perturbation.h"
-#include "policy/learning_setup.h"
+#include "policy/learning/learning_setup.h"
 #include "tests/fuzz/fuzz_util.h"
 
 namespace {

@@ -2,7 +2,7 @@
 // OUT.checkpoint.json of `fingergait train`, read by --resume). A refusal is an AssetError;
 // anything else is a finding.
 
-#include "policy/value_iteration.h"
+#include "policy/learning/value_iteration.h"
 #include "tests/fuzz/fuzz_util.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

@@ -2,7 +2,7 @@
 // policy with a cycle library), followed by a choice from the library it decodes. A refusal is
 // an AssetError; anything else is a finding.
 
-#include "policy/cycle_codec.h"
+#include "policy/formats/cycle_codec.h"
 #include "tests/fuzz/fuzz_util.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

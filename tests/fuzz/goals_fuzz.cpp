@@ -8,7 +8,7 @@
 
 #include "engine/assets.h"
 #include "engine/goal_text.h"
-#include "policy/evaluation.h"
+#include "policy/measuring/evaluation.h"
 #include "tests/fuzz/fuzz_util.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

@@ -43,7 +43,7 @@ def policy_state(q, angle=0.0, rotation=(1.0, 0.0, 0.0, 0.0), position=(0.0, 0.0
 
 
 def cycles_columns(data):
-    """The header numbers and the int32 columns of a cycles file (policy/cycle_codec.h)."""
+    """The header numbers and the int32 columns of a cycles file (policy/formats/cycle_codec.h)."""
     assert data[:8] == b"fgcycles"
     version, records, pose_sets, payload = struct.unpack_from("<IIIQ", data, 8)
     raw = zlib.decompress(data[28:])
@@ -136,7 +136,7 @@ def main():
     ball_policy["cycles"]["file"] = "policy.cycles"  # missing beside the harness's policy.json
     write("policy", "ball_with_cycles.json", json.dumps(ball_policy) + "\n")
 
-    # Cycles files (policy/cycle_codec.h): the shipped one cut to a few records.
+    # Cycles files (policy/formats/cycle_codec.h): the shipped one cut to a few records.
     shipped_cycles = (ASSETS / "policies" / "ball.cycles").read_bytes()
     small = first_cycles(shipped_cycles, 12)
     write("cycles", "twelve_records.cycles", small)

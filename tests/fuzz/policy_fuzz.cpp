@@ -4,7 +4,7 @@
 // anything else is a finding.
 
 #include "engine/assets.h"
-#include "policy/policy_file.h"
+#include "policy/formats/policy_file.h"
 #include "tests/fuzz/fuzz_util.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

@@ -7,7 +7,7 @@
 
 #include "engine/hand_model.h"
 #include "engine/pose_library.h"
-#include "policy/pose_basis.h"
+#include "policy/core/pose_basis.h"
 #include "tests/fuzz/fuzz_util.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

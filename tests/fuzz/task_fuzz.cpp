@@ -9,10 +9,10 @@
 
 #include "engine/assets.h"
 #include "engine/perturbation.h"
-#include "policy/aggregation.h"
-#include "policy/learning_setup.h"
-#include "policy/online_refinement.h"
-#include "policy/value_iteration.h"
+#include "policy/acting/online_refinement.h"
+#include "policy/learning/aggregation.h"
+#include "policy/learning/learning_setup.h"
+#include "policy/learning/value_iteration.h"
 #include "tests/fuzz/fuzz_util.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

@@ -1,4 +1,4 @@
-#include "app/viewer/frame_capture.h"
+#include "app/viewer/gl/frame_capture.h"
 
 #include <csignal>
 #include <cstdlib>

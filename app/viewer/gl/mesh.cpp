@@ -1,4 +1,4 @@
-#include "app/viewer/mesh.h"
+#include "app/viewer/gl/mesh.h"
 
 #include <cmath>
 #include <utility>

@@ -1,4 +1,4 @@
-#include "app/viewer/renderer.h"
+#include "app/viewer/gl/renderer.h"
 
 #include <algorithm>
 

@@ -10,10 +10,10 @@
 #include <tuple>
 #include <vector>
 
-#include "app/viewer/camera.h"
-#include "app/viewer/mesh.h"
-#include "app/viewer/scene.h"
-#include "app/viewer/shader.h"
+#include "app/viewer/gl/mesh.h"
+#include "app/viewer/gl/shader.h"
+#include "app/viewer/interaction/camera.h"
+#include "app/viewer/session/scene.h"
 
 namespace fg::viewer {
 

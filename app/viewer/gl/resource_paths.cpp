@@ -1,4 +1,4 @@
-#include "app/viewer/resource_paths.h"
+#include "app/viewer/gl/resource_paths.h"
 
 #include <cstdlib>
 #include <filesystem>

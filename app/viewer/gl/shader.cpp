@@ -1,4 +1,4 @@
-#include "app/viewer/shader.h"
+#include "app/viewer/gl/shader.h"
 
 #include <fstream>
 #include <sstream>

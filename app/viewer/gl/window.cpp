@@ -1,4 +1,4 @@
-#include "app/viewer/window.h"
+#include "app/viewer/gl/window.h"
 
 #include <epoxy/gl.h>
 #define GLFW_INCLUDE_NONE
@@ -7,7 +7,7 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
-#include "app/viewer/resource_paths.h"
+#include "app/viewer/gl/resource_paths.h"
 
 namespace fg::viewer {
 

@@ -1,4 +1,4 @@
-#include "app/viewer/camera.h"
+#include "app/viewer/interaction/camera.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "app/viewer/goal_gizmo.h"
+#include "app/viewer/interaction/goal_gizmo.h"
 
 #include <algorithm>
 #include <cmath>

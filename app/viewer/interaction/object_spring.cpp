@@ -1,4 +1,4 @@
-#include "app/viewer/object_spring.h"
+#include "app/viewer/interaction/object_spring.h"
 
 #include <algorithm>
 #include <cmath>

@@ -16,7 +16,7 @@
 
 #include <Eigen/Geometry>
 
-#include "app/viewer/camera.h"
+#include "app/viewer/interaction/camera.h"
 #include "engine/simulation.h"
 #include "engine/task.h"
 

@@ -1,6 +1,6 @@
 // The object pull (Ctrl+right-drag): where a ray grabs the ball and the knob, the spring's force
 // against its closed form and its clamp, and pulls through a headless session.
-#include "app/viewer/object_spring.h"
+#include "app/viewer/interaction/object_spring.h"
 
 #include <cmath>
 
@@ -9,8 +9,8 @@
 
 #include <gtest/gtest.h>
 
-#include "app/viewer/scene.h"
-#include "app/viewer/session.h"
+#include "app/viewer/session/scene.h"
+#include "app/viewer/session/session.h"
 
 namespace fg::viewer {
 namespace {
@@ -328,6 +328,28 @@ TEST_F(PullSession, OnlyAVisibleObjectIsGrabbedAndResetLetsGo) {
   EXPECT_EQ(session_->pull_force(), Vector3d::Zero());
 }
 
+// Grabs a hinged object's rim where the default camera sees it past the fingers and drags the
+// cursor `drag` metres along the grab point's tangent (positive: a right-handed turn about the
+// cylinder's z, the task's hinge axis, which object_state().angle measures). False when the
+// fingers hide the whole rim.
+bool drag_rim_round(Session& s, double drag) {
+  const Simulation& sim = s.episode().sim();
+  const Isometry3d pose = sim.object_pose();
+  const Vector3d axis = pose.linear().col(2), centre = pose.translation();
+  const Vector3d eye = default_camera(sim).eye();
+  for (int k = 0; k < 16 && !s.pull(); ++k) {
+    const Vector3d out =
+        pose.linear() * Vector3d(std::cos(k * M_PI / 8), std::sin(k * M_PI / 8), 0);
+    const Vector3d rim = centre + 0.9 * sim.task().config().object_radius * out;
+    s.begin_pull(Ray{eye, (rim - eye).normalized()});
+  }
+  if (!s.pull()) return false;
+  const Vector3d grab = s.pull()->target;
+  const Vector3d aim = grab + drag * axis.cross(grab - centre).normalized();
+  s.pull_to(Ray{eye, (aim - eye).normalized()});
+  return true;
+}
+
 // The dial turns the way it is pulled, against the hinge friction and the fingers: compared
 // with where the fixed cycle alone takes it in the same time.
 TEST(PullSessionKnob, PullingTheDialTurnsIt) {
@@ -343,28 +365,77 @@ TEST(PullSessionKnob, PullingTheDialTurnsIt) {
     Session s(default_assets_dir(), "knob");
     s.use_fixed_cycle();
     const Simulation& sim = s.episode().sim();
-    const TaskConfig& task = sim.task().config();
-    const Isometry3d pose = sim.object_pose();
-    const Vector3d axis = pose.linear().col(2), centre = pose.translation();
-    // Aim at points round the rim until one is seen past the fingers.
-    const Vector3d eye = default_camera(sim).eye();
-    for (int k = 0; k < 16 && !s.pull(); ++k) {
-      const Vector3d out =
-          pose.linear() * Vector3d(std::cos(k * M_PI / 8), std::sin(k * M_PI / 8), 0);
-      const Vector3d rim = centre + 0.9 * task.object_radius * out;
-      s.begin_pull(Ray{eye, (rim - eye).normalized()});
-    }
-    ASSERT_NE(s.pull(), nullptr) << "the fingers hide the whole rim";
-    // Drag the cursor 3 cm along the grab point's tangent: for direction 1 a right-handed turn
-    // about the cylinder's z, the task's hinge axis, which object_state().angle measures.
-    const Vector3d grab = s.pull()->target;
-    const Vector3d tangent = axis.cross(grab - centre).normalized();
-    const Vector3d aim = grab + direction * 0.03 * tangent;
-    s.pull_to(Ray{eye, (aim - eye).normalized()});
+    ASSERT_TRUE(drag_rim_round(s, direction * 0.03)) << "the fingers hide the whole rim";
     for (int i = 0; i < kSteps; ++i) s.step();
     EXPECT_GT(direction * (sim.object_state().angle - unpulled), 0.3) << direction;
     EXPECT_EQ(sim.warnings().nan_resets, 0);
   }
+}
+
+// A hinged task's session with the shipped policy (stored actions, the same steps on any
+// machine) that has reached its default goal, then a pull of its rim round the hinge.
+class PullHeldHinge {
+ public:
+  explicit PullHeldHinge(const char* task) : s_(default_assets_dir(), task) {
+    s_.set_refine_enabled(false);
+  }
+  bool has_policy() const { return s_.has_policy(); }
+  double ratio() const {
+    const Simulation& sim = s_.episode().sim();
+    return sim.task().goal_ratio(sim.object_state(), s_.episode().goal());
+  }
+  // Steps until the hand holds within the tolerance, for at most `seconds`.
+  bool run_until_held(double seconds) {
+    const int steps = static_cast<int>(seconds / s_.episode().sim().dt());
+    for (int i = 0; i < steps; ++i) {
+      s_.step();
+      if (s_.episode().controller().holding && ratio() <= 1) return true;
+    }
+    return false;
+  }
+  // Drags the rim `drag` metres round the hinge for `seconds` and lets go; the farthest goal
+  // ratio reached, or -1 when no point of the rim is visible.
+  double pull_round(double drag, double seconds) {
+    if (!drag_rim_round(s_, drag)) return -1;
+    double farthest = 0;
+    for (int i = 0; i < static_cast<int>(seconds / s_.episode().sim().dt()); ++i) {
+      s_.step();
+      farthest = std::max(farthest, ratio());
+    }
+    s_.end_pull();
+    return farthest;
+  }
+  int nan_resets() const { return s_.episode().sim().warnings().nan_resets; }
+
+ private:
+  Session s_;
+};
+
+// Issue 28: the dial at its reached goal is pulled 3 cm round its rim for a second, well off the
+// goal, and let go: the policy brings it back within the tolerance and holds there.
+TEST(PullSessionKnob, APulledDialReturnsToTheGoalItHadReached) {
+  PullHeldHinge knob("knob");
+  ASSERT_TRUE(knob.has_policy());
+  ASSERT_TRUE(knob.run_until_held(10)) << "the default goal is not reached";
+  const double farthest = knob.pull_round(0.03, 1.0);
+  ASSERT_GE(farthest, 0) << "the fingers hide the whole rim";
+  EXPECT_GT(farthest, 3) << "the pull did not take the dial off its goal";
+  EXPECT_TRUE(knob.run_until_held(15)) << "not back at the goal after the pull";
+  EXPECT_EQ(knob.nan_resets(), 0);
+}
+
+// The jar holds its lid with the fingers left on it (hold_in_place): the viewer's spring, capped
+// at max_acceleration times the mass, does not turn a held lid off its goal, and the hand still
+// holds when it lets go.
+TEST(PullSessionJar, AHeldLidStaysAtItsGoalWhenPulled) {
+  PullHeldHinge jar("jar");
+  ASSERT_TRUE(jar.has_policy());
+  ASSERT_TRUE(jar.run_until_held(30)) << "the default goal is not reached";
+  const double farthest = jar.pull_round(0.06, 2.0);
+  ASSERT_GE(farthest, 0) << "the fingers hide the whole rim";
+  EXPECT_LE(farthest, 1.0);
+  EXPECT_TRUE(jar.run_until_held(1));
+  EXPECT_EQ(jar.nan_resets(), 0);
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-#include "app/viewer/shortcuts.h"
+#include "app/viewer/interaction/shortcuts.h"
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>  // key codes only (macros): this file links no GLFW

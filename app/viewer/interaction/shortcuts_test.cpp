@@ -1,4 +1,4 @@
-#include "app/viewer/shortcuts.h"
+#include "app/viewer/interaction/shortcuts.h"
 
 #include <set>
 #include <string>

@@ -1,4 +1,4 @@
-#include "app/viewer/panel.h"
+#include "app/viewer/panel/panel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +7,8 @@
 
 #include <imgui.h>
 
-#include "app/viewer/scene.h"
-#include "app/viewer/shortcuts.h"
+#include "app/viewer/interaction/shortcuts.h"
+#include "app/viewer/session/scene.h"
 
 namespace fg::viewer {
 

@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "app/viewer/demo_driver.h"
-#include "app/viewer/frame_profile.h"
-#include "app/viewer/session.h"
-#include "app/viewer/settings.h"
-#include "app/viewer/sim_clock.h"
+#include "app/viewer/session/demo_driver.h"
+#include "app/viewer/session/frame_profile.h"
+#include "app/viewer/session/session.h"
+#include "app/viewer/session/settings.h"
+#include "app/viewer/session/sim_clock.h"
 
 namespace fg::viewer {
 

@@ -1,4 +1,4 @@
-#include "app/viewer/demo_driver.h"
+#include "app/viewer/session/demo_driver.h"
 
 namespace fg::viewer {
 

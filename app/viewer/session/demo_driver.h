@@ -7,8 +7,8 @@
 
 #include <optional>
 
-#include "app/viewer/session.h"
-#include "policy/evaluation.h"
+#include "app/viewer/session/session.h"
+#include "policy/measuring/evaluation.h"
 
 namespace fg::viewer {
 

@@ -1,7 +1,7 @@
 // The demo's goal changes: a random first goal, a new one after the time limit, after a goal
 // has been held for the hold time, and after a drop; goals set by the user restart the clock.
 // Headless Sessions on the shipped assets and policies, refinement off.
-#include "app/viewer/demo_driver.h"
+#include "app/viewer/session/demo_driver.h"
 
 #include <ode/ode.h>
 

@@ -1,4 +1,4 @@
-#include "app/viewer/frame_profile.h"
+#include "app/viewer/session/frame_profile.h"
 
 #include <cstdio>
 #include <ostream>

@@ -1,6 +1,6 @@
 // What `fingergait view --profile` prints beside the averages: the worst frame after the
 // warm-up and the real-time factor of the whole run.
-#include "app/viewer/frame_profile.h"
+#include "app/viewer/session/frame_profile.h"
 
 #include <sstream>
 

@@ -1,9 +1,9 @@
-#include "app/viewer/scene.h"
+#include "app/viewer/session/scene.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "app/viewer/object_spring.h"
+#include "app/viewer/interaction/object_spring.h"
 
 namespace fg::viewer {
 

@@ -7,9 +7,9 @@
 
 #include <Eigen/Geometry>
 
-#include "app/viewer/camera.h"
-#include "app/viewer/goal_gizmo.h"
-#include "app/viewer/settings.h"
+#include "app/viewer/interaction/camera.h"
+#include "app/viewer/interaction/goal_gizmo.h"
+#include "app/viewer/session/settings.h"
 #include "engine/episode.h"
 
 namespace fg::viewer {

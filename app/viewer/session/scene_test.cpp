@@ -1,10 +1,10 @@
-#include "app/viewer/scene.h"
+#include "app/viewer/session/scene.h"
 
 #include <algorithm>
 
 #include <gtest/gtest.h>
 
-#include "app/viewer/session.h"
+#include "app/viewer/session/session.h"
 
 namespace fg::viewer {
 namespace {

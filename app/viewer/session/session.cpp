@@ -1,15 +1,15 @@
-#include "app/viewer/session.h"
+#include "app/viewer/session/session.h"
 
 #include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 #include <thread>
 
-#include "app/viewer/scene.h"
+#include "app/viewer/session/scene.h"
 #include "engine/asset_error.h"
-#include "policy/learning_setup.h"
-#include "policy/policy_controller.h"
-#include "policy/pose_basis.h"
+#include "policy/acting/policy_controller.h"
+#include "policy/core/pose_basis.h"
+#include "policy/learning/learning_setup.h"
 #include "policy/task_sections.h"
 
 namespace fg::viewer {

@@ -10,13 +10,13 @@
 #include <string>
 #include <vector>
 
-#include "app/viewer/goal_gizmo.h"
-#include "app/viewer/object_spring.h"
+#include "app/viewer/interaction/goal_gizmo.h"
+#include "app/viewer/interaction/object_spring.h"
 #include "engine/assets.h"
 #include "engine/episode.h"
-#include "policy/online_refinement.h"
-#include "policy/policy_driver.h"
-#include "policy/policy_file.h"
+#include "policy/acting/online_refinement.h"
+#include "policy/acting/policy_driver.h"
+#include "policy/formats/policy_file.h"
 #include "policy/task_sections.h"
 
 namespace fg::viewer {

@@ -1,7 +1,7 @@
 // What drives the viewer's hand: the shipped policy by default, the task's fixed cycle when
 // there is none or it is refused, policies chosen later, and goal changes reaching a policy at
 // its next cycle.
-#include "app/viewer/session.h"
+#include "app/viewer/session/session.h"
 
 #include <unistd.h>
 
@@ -11,9 +11,9 @@
 #include <gtest/gtest.h>
 
 #include "engine/snapshot.h"
-#include "policy/learning_setup.h"
-#include "policy/policy_controller.h"
-#include "policy/policy_state.h"
+#include "policy/acting/policy_controller.h"
+#include "policy/core/policy_state.h"
+#include "policy/learning/learning_setup.h"
 
 namespace fg::viewer {
 namespace {

@@ -6,7 +6,7 @@
 #include <iosfwd>
 #include <string>
 
-#include "app/viewer/camera.h"
+#include "app/viewer/interaction/camera.h"
 #include "engine/assets.h"
 
 namespace fg::viewer {

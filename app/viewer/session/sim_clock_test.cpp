@@ -1,4 +1,4 @@
-#include "app/viewer/sim_clock.h"
+#include "app/viewer/session/sim_clock.h"
 
 #include <gtest/gtest.h>
 
