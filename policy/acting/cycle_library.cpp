@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
+#include <stdexcept>
 
 #include <Eigen/Eigenvalues>
 #include <nanoflann.hpp>
@@ -89,7 +92,9 @@ void CycleLibrary::add(CycleRecord r) {
 // the points' L2 distance, so the k nearest points bound the k-th distance D, and a radius-D
 // search holds every record within D: ranking those by the library's distance gives exactly
 // the brute-force result. The index also keeps each record's successors (the k records
-// nearest to where it ended), found when the search first needs them.
+// nearest to where it ended), found when the search first needs them, in an arena allocated
+// and zeroed with the index: a long run's memory stays flat as the search reaches new records
+// (a lazily grown cache took a ball soak from 163 to 214 MB in an hour).
 struct CycleLibrary::Index {
   static constexpr int kJointDirections = 8;
   static constexpr int kDim = kJointDirections + 3;
@@ -108,12 +113,21 @@ struct CycleLibrary::Index {
 
   using Neighbours = std::vector<std::pair<double, size_t>>;
 
+  // The states of a record's block in the successor arena (its first word).
+  static constexpr uint64_t kUnknown = 0;
+  static constexpr uint64_t kWriting = 1;
+  static constexpr uint64_t kKnown = 2;
+
   Index(const std::vector<CycleRecord>& records, double weight, int neighbours)
       : position_weight(weight),
         k(neighbours),
-        successors(new std::atomic<const Neighbours*>[records.size()]),
+        successor_count(std::min<size_t>(static_cast<size_t>(neighbours), records.size())),
+        successor_stride(1 + successor_count + (successor_count + 1) / 2),
+        // Zeroed (kUnknown everywhere) and so resident from the start.
+        successor_arena(new std::atomic<uint64_t>[records.size() * successor_stride]()),
         tree(kDim, points, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {
-    for (size_t i = 0; i < records.size(); ++i) successors[i].store(nullptr);
+    if (records.size() > std::numeric_limits<uint32_t>::max())
+      throw std::length_error("cycle library: more than 2^32 records");
     mean.setZero();
     for (const CycleRecord& r : records) mean += r.q;
     if (!records.empty()) mean /= static_cast<double>(records.size());
@@ -130,9 +144,6 @@ struct CycleLibrary::Index {
   }
   Index(const Index&) = delete;
   Index& operator=(const Index&) = delete;
-  ~Index() {
-    for (size_t i = 0; i < size(); ++i) delete successors[i].load();
-  }
   Point point(const JointVector& q, const Eigen::Vector3d& x) const {
     const Eigen::Matrix<double, kJointDirections, 1> c = directions * (q - mean);
     Point p;
@@ -144,9 +155,14 @@ struct CycleLibrary::Index {
 
   double position_weight;
   int k;
-  // Each record's successors once found (null before): written by whichever thread finds them
-  // first, and the same list whoever does.
-  std::unique_ptr<std::atomic<const Neighbours*>[]> successors;
+  // Record i's successors are the block of successor_stride words at i * successor_stride,
+  // valid once its first word is kKnown: then successor_count distances (the bits of doubles)
+  // and the record numbers, two 32-bit numbers a word. One block is a few cache lines, read
+  // with plain loads (relaxed atomics). Written by whichever thread claims the block first (the
+  // same list whoever does); a thread that finds it being written uses its own.
+  size_t successor_count;
+  size_t successor_stride;
+  std::unique_ptr<std::atomic<uint64_t>[]> successor_arena;
   JointVector mean;
   Eigen::Matrix<double, kJointDirections, kNumJoints> directions;
   Points points;
@@ -193,19 +209,40 @@ std::vector<std::pair<double, size_t>> CycleLibrary::nearest(const JointVector& 
   return nearest(*index(), q, x);
 }
 
-const std::vector<std::pair<double, size_t>>& CycleLibrary::successors(const Index& index,
-                                                                       size_t i) const {
-  std::atomic<const Index::Neighbours*>& slot = index.successors[i];
-  if (const Index::Neighbours* known = slot.load(std::memory_order_acquire)) return *known;
+void CycleLibrary::successors(const Index& index, size_t i,
+                              std::vector<std::pair<double, size_t>>& out) const {
+  const size_t n = index.successor_count;
+  std::atomic<uint64_t>* block = &index.successor_arena[i * index.successor_stride];
+  std::atomic<uint64_t>* distances = block + 1;
+  std::atomic<uint64_t>* numbers = block + 1 + n;
+  out.clear();
+  if (block->load(std::memory_order_acquire) == Index::kKnown) {
+    for (size_t j = 0; j < n; ++j) {
+      const uint64_t bits = distances[j].load(std::memory_order_relaxed);
+      double distance;
+      std::memcpy(&distance, &bits, sizeof distance);
+      const uint64_t pair = numbers[j / 2].load(std::memory_order_relaxed);
+      out.emplace_back(distance, static_cast<uint32_t>(j % 2 == 0 ? pair : pair >> 32));
+    }
+    return;
+  }
   const CycleRecord& r = records_[i];
-  const Index::Neighbours near = nearest(index, r.q_end, r.position + r.shift);
-  // Kept as long as the library: k entries, not the capacity of the radius search that found
-  // them (about 4 KiB a record, 0.5 GB of a ball soak's hour).
-  auto found = std::make_unique<const Index::Neighbours>(near.begin(), near.end());
-  const Index::Neighbours* expected = nullptr;
-  if (slot.compare_exchange_strong(expected, found.get(), std::memory_order_acq_rel))
-    return *found.release();
-  return *expected;
+  out = nearest(index, r.q_end, r.position + r.shift);
+  uint64_t expected = Index::kUnknown;
+  if (out.size() != n ||
+      !block->compare_exchange_strong(expected, Index::kWriting, std::memory_order_acquire))
+    return;
+  for (size_t j = 0; j < n; ++j) {
+    uint64_t bits;
+    std::memcpy(&bits, &out[j].first, sizeof bits);
+    distances[j].store(bits, std::memory_order_relaxed);
+  }
+  for (size_t j = 0; j < n; j += 2) {
+    const uint64_t low = out[j].second;
+    const uint64_t high = j + 1 < n ? out[j + 1].second : 0;
+    numbers[j / 2].store(low | high << 32, std::memory_order_relaxed);
+  }
+  block->store(Index::kKnown, std::memory_order_release);
 }
 
 std::vector<std::pair<double, size_t>> CycleLibrary::nearest(const Index& tree,
@@ -297,6 +334,7 @@ std::optional<size_t> CycleLibrary::choose(const JointVector& q, const ObjectSta
     roots.push_back(i);
     best.push_back(level.back().cost);
   }
+  std::vector<std::pair<double, size_t>> after;
   for (int d = 1; d < p.depth; ++d) {
     // The lowest-cost sequences that still hold the ball go one recorded cycle further.
     std::stable_sort(level.begin(), level.end(),
@@ -307,7 +345,8 @@ std::optional<size_t> CycleLibrary::choose(const JointVector& q, const ObjectSta
       if (expanded == p.beam) break;
       if (records_[n.record].dropped) continue;
       ++expanded;
-      for (const auto& [distance, i] : successors(*tree, n.record)) {
+      successors(*tree, n.record, after);
+      for (const auto& [distance, i] : after) {
         if (distance > p.max_distance) break;
         next.push_back(extend(n.root, i, distance, n.risk, n.orientation, n.position));
         best[n.root] = std::min(best[n.root], next.back().cost);

@@ -146,8 +146,9 @@ class CycleLibrary {
   /// nearest() through a given index.
   std::vector<std::pair<double, size_t>> nearest(const Index& index, const JointVector& q,
                                                  const Eigen::Vector3d& x) const;
-  /// The k records nearest to where record i ended, computed once per index.
-  const std::vector<std::pair<double, size_t>>& successors(const Index& index, size_t i) const;
+  /// Sets `out` to the k records nearest to where record i ended (nearest() from there),
+  /// computed once per index and kept in its arena.
+  void successors(const Index& index, size_t i, std::vector<std::pair<double, size_t>>& out) const;
   /// Predicted cost of ending at orientation `o` and position `x`: the task error and the
   /// position beyond its slack.
   double outcome_cost(const Eigen::Quaterniond& o, const Eigen::Vector3d& x,

@@ -6,7 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <random>
+#include <thread>
+#include <vector>
 
 #include "engine/task.h"
 
@@ -228,6 +231,52 @@ TEST(CycleLibrary, TreeNeighboursAreExactlyTheScans) {
   late.q.setConstant(0.123);
   library.add(late);
   EXPECT_EQ(library.nearest(late.q, late.position).front().second, library.size() - 1);
+}
+
+// Successors are found on first use and kept in the index's arena: a choice from a fresh copy
+// (every successor found by a search), the same choices again (every one read back), and two
+// threads choosing at once from another fresh copy (racing to fill the arena, under TSan in
+// scripts/tsan.sh) all choose alike.
+TEST(CycleLibrary, TwoThreadsChooseAsOneColdOrWarm) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  CycleLibraryParams p;
+  p.k = 8;
+  p.depth = 2;
+  p.beam = 8;
+  // Only the predicted rotation counts, so that a wrong successor changes the choice.
+  p.distance_cost = 0;
+  CycleLibrary library(p);
+  for (int n = 0; n < 400; ++n) {
+    JointVector q, q_end;
+    for (int j = 0; j < kNumJoints; ++j) q[j] = u(rng), q_end[j] = u(rng);
+    CycleRecord r = record_at(q, Eigen::Vector3d(u(rng), u(rng), u(rng)) * 0.5, u(rng));
+    r.q_end = q_end;
+    library.add(r);
+  }
+  std::vector<JointVector> starts(200);
+  for (JointVector& q : starts)
+    for (int j = 0; j < kNumJoints; ++j) q[j] = u(rng);
+  const Goal goal = rotation_goal(1.0);
+  const auto choose_all = [&](const CycleLibrary& from) {
+    std::vector<std::optional<size_t>> chosen;
+    for (const JointVector& q : starts) chosen.push_back(from.choose(q, ObjectState{}, goal));
+    return chosen;
+  };
+  const CycleLibrary cold = library;
+  const std::vector<std::optional<size_t>> first = choose_all(cold);
+  EXPECT_EQ(choose_all(cold), first);
+  const CycleLibrary shared = library;
+  std::vector<std::optional<size_t>> a, b;
+  std::thread one([&] { a = choose_all(shared); });
+  std::thread two([&] { b = choose_all(shared); });
+  one.join();
+  two.join();
+  EXPECT_EQ(a, first);
+  EXPECT_EQ(b, first);
+  int chosen = 0;
+  for (const std::optional<size_t>& c : first) chosen += c.has_value();
+  EXPECT_GT(chosen, 0);
 }
 
 }  // namespace

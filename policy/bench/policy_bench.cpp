@@ -163,6 +163,7 @@ void BM_ShippedBallLibraryChoice(benchmark::State& state) {
     queries.push_back(query);
   }
   state.counters["records"] = static_cast<double>(file.library.size());
+  file.library.nearest(queries[0].q, queries[0].object.position);  // the k-d tree, untimed
   size_t i = 0;
   for (auto _ : state) {
     const Query& query = queries[i++ % queries.size()];
