@@ -2,15 +2,16 @@
 # Soak (issue 12): each task runs random goals one after another with random pushes for an hour
 # of simulated time (`fingergait soak`), twice with the same seed. It prints, per task, the
 # goals, successes, drops, NaN resets and resident-memory growth, and fails when memory grew by
-# 10 % or more after the first minute, or when the two runs differ.
-#   scripts/soak.sh [SIMULATED-SECONDS [TASK...]]   default 3600 s, knob and ball
+# 10 % or more after the first minute, when the simulation blew up (a NaN reset), or when the
+# two runs differ. .ci/run runs the default.
+#   scripts/soak.sh [SIMULATED-SECONDS [TASK...]]   default 3600 s, knob, jar and ball
 # Stored actions only (--refine 0): the planner's budgeted clock would make the same hour cost
 # hours of wall time. Reports go to build/soak/<task>-<run>.json.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-3600}"
 shift || true
-tasks=(knob ball)
+tasks=(knob jar ball)
 [ $# -eq 0 ] || tasks=("$@")
 bin="${FINGERGAIT_BIN:-build/app/fingergait}"
 [ -x "$bin" ] || { echo "soak.sh: no $bin; build first (scripts/setup.sh build)" >&2; exit 2; }
@@ -40,7 +41,7 @@ for task in tasks:
     warm = samples[1]["rss_kib"] if len(samples) > 2 else -1
     growth = a["rss_growth"]
     # A growth of -1 means too few samples to tell (a run shorter than two samples).
-    ok = same and growth < 0.10
+    ok = same and growth < 0.10 and a["nan_resets"] == 0
     failed |= not ok
     print(f"{task:6} {a['simulated_seconds']:7.0f} {a['goals']:6} {a['successes']:8} "
           f"{a['already_met']:5} {a['drops']:6} {a['nan_resets']:4} {a['pushes']:7} "

@@ -97,6 +97,7 @@ int evaluate(const EvalOptions& o, nlohmann::json* report_out = nullptr) {
                         {"time_to_goal", r.time_to_goal},
                         {"cycles", r.cycles},
                         {"dropped", r.dropped},
+                        {"held_at_end", r.held_at_end},
                         {"met_at_start", r.met_at_start},
                         {"rotation_error", r.final_rotation_error},
                         {"position_error", r.final_position_error},
@@ -114,6 +115,8 @@ int evaluate(const EvalOptions& o, nlohmann::json* report_out = nullptr) {
                             {"p90_position_error", s.p90_position_error},
                             {"mean_cycles", s.mean_cycles},
                             {"drops", s.drops},
+                            {"missed_holding", s.missed_holding},
+                            {"missed_moving", s.missed_moving},
                             {"already_met", s.already_met},
                             {"success_rate_nontrivial", s.success_rate_nontrivial},
                             {"episode_seconds", params.seconds},
@@ -165,7 +168,8 @@ int evaluate(const EvalOptions& o, nlohmann::json* report_out = nullptr) {
             << " s), final error median " << s.median_rotation_error << " rad / "
             << s.median_position_error * 1e3 << " mm (p90 " << s.p90_rotation_error << " rad / "
             << s.p90_position_error * 1e3 << " mm), " << s.mean_cycles << " cycles per goal, "
-            << s.drops << " drops; " << wall << " s wall\n";
+            << s.drops << " drops, " << s.missed_holding << " misses holding, "
+            << s.missed_moving << " still moving; " << wall << " s wall\n";
   return 0;
 }
 

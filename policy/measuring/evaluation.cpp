@@ -69,6 +69,7 @@ GoalResult run_goal(const Assets& assets, const TaskSections& sections, const Ac
   r.success = inside && !r.dropped;
   if (!r.success) r.time_to_goal = -1;
   r.cycles = episode.controller().cycles;
+  r.held_at_end = episode.controller().holding;
   r.final_rotation_error = task.rotation_error(s, goal);
   r.final_position_error = task.position_error(s, goal);
   r.nan_resets = episode.sim().warnings().nan_resets;
@@ -175,6 +176,7 @@ GoalResult run_sequential_goal(Episode& episode, PolicyDriver& driver, Perturber
     recorder->records().clear();
   }
   r.cycles = episode.controller().cycles - cycles_before;
+  r.held_at_end = episode.controller().holding;
   r.final_rotation_error = task.rotation_error(s, goal);
   r.final_position_error = task.position_error(s, goal);
   r.nan_resets = episode.sim().warnings().nan_resets - nan_resets_before;
@@ -248,6 +250,7 @@ EvalSummary summarize(const std::vector<GoalResult>& results) {
     nontrivial_successes += r.success && !r.met_at_start ? 1 : 0;
     cycles += r.cycles;
     s.drops += r.dropped ? 1 : 0;
+    if (!r.success && !r.dropped) ++(r.held_at_end ? s.missed_holding : s.missed_moving);
     streak = streak && r.success;
     if (streak) ++s.consecutive_successes;
     run = r.success ? run + 1 : 0;

@@ -47,6 +47,10 @@ struct GoalResult {
   /// When the object last entered the tolerance (s from the goal's start), or -1.
   double time_to_goal = -1;
   int cycles = 0;
+  /// The controller was holding (its hold tolerance met, paper §3) when the goal ended: a
+  /// failure that holds stopped outside the success tolerance, one that does not was still
+  /// moving the object.
+  bool held_at_end = false;
   double final_rotation_error = 0;
   double final_position_error = 0;
   int nan_resets = 0;
@@ -68,6 +72,11 @@ struct EvalSummary {
   double p90_time_to_goal = -1;
   double mean_cycles = 0;
   int drops = 0;
+  /// The other failures, by where the controller was when the goal ended: holding outside the
+  /// success tolerance (its hold tolerance is looser, or a push moved a held object), or still
+  /// moving the object.
+  int missed_holding = 0;
+  int missed_moving = 0;
   /// Goals already met when they were set, and the success rate over the others (-1 when
   /// every goal was met at the start).
   int already_met = 0;

@@ -1,5 +1,5 @@
 // Eval bookkeeping (policy/measuring/evaluation.cpp): goals met at the start are counted apart and
-// left out of the non-trivial success rate; a sequence's streaks.
+// left out of the non-trivial success rate; failures by cause; a sequence's streaks.
 #include "policy/measuring/evaluation.h"
 
 #include <gtest/gtest.h>
@@ -24,6 +24,21 @@ TEST(Summarize, GoalsMetAtTheStartAreCountedApart) {
   EXPECT_EQ(s.already_met, 2);
   EXPECT_DOUBLE_EQ(s.success_rate_nontrivial, 1.0 / 3);
   EXPECT_EQ(s.drops, 1);
+}
+
+// A failure is a drop, a miss while holding (outside the success tolerance) or a miss while the
+// object was still being moved; a dropped goal counts only as a drop.
+TEST(Summarize, FailuresAreCountedByCause) {
+  GoalResult held = result(false, false);
+  held.held_at_end = true;
+  GoalResult held_and_dropped = result(false, false, true);
+  held_and_dropped.held_at_end = true;
+  GoalResult reached = result(true, false);
+  reached.held_at_end = true;
+  const EvalSummary s = summarize({held, held, result(false, false), held_and_dropped, reached});
+  EXPECT_EQ(s.drops, 1);
+  EXPECT_EQ(s.missed_holding, 2);
+  EXPECT_EQ(s.missed_moving, 1);
 }
 
 TEST(Summarize, EveryGoalMetAtTheStartHasNoNontrivialRate) {
