@@ -111,8 +111,6 @@ struct CycleLibrary::Index {
   using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Points>,
                                                    Points, kDim, size_t>;
 
-  using Neighbours = std::vector<std::pair<double, size_t>>;
-
   // The states of a record's block in the successor arena (its first word).
   static constexpr uint64_t kUnknown = 0;
   static constexpr uint64_t kWriting = 1;
