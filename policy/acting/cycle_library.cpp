@@ -58,6 +58,7 @@ CycleLibraryParams load_cycle_library_params(const TaskConfig& task) {
   p.beam = static_cast<int>(l.at("beam").integer_in(1, 1024));
   p.fallback_margin = l.at("fallback_margin").number_in(-1e6, 10);
   p.stay_ratio = l.at("stay_ratio").number_in(0, 100);
+  p.settle_speed = l.at("settle_speed").number_in(0, 10);
   return p;
 }
 

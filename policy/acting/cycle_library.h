@@ -80,6 +80,10 @@ struct CycleLibraryParams {
   /// (Task::goal_ratio), the hand keeps its pose for a cycle instead of running the k-NN's
   /// action (policy/acting/policy_controller.h; 0: never).
   double stay_ratio = 0;
+  /// While the object moves faster than this (m/s) at the start of a cycle, the hand keeps its
+  /// targets for a cycle instead of replaying a record: a record replayed from a rolling start
+  /// departs from what it recorded (0: never).
+  double settle_speed = 0;
 };
 
 /// How `train --library` grows a library ("library" section).

@@ -4,19 +4,33 @@
 
 namespace fg {
 
+namespace {
+
+// The current targets as all three poses: a cycle in which the hand keeps still.
+GaitPoses staying_poses(const Simulation& sim) {
+  GaitPoses stay;
+  stay.pose.fill(sim.targets());
+  return stay;
+}
+
+}  // namespace
+
 GaitPoses stored_poses(const PolicyFile& policy, const HandModel& hand, const Simulation& sim,
                        const Goal& goal) {
+  const CycleLibraryParams& library = policy.library.params();
+  // A record replayed while the object still rolls starts from a state it never saw (drops of
+  // the ball came from starts at 50-140 mm/s, README), so the hand waits for it to settle.
+  if (!policy.library.empty() && library.settle_speed > 0 &&
+      sim.object_state().linear_velocity.norm() > library.settle_speed)
+    return staying_poses(sim);
   if (const std::optional<size_t> i = policy.library.choose(sim, goal))
     return policy.library.record(*i).poses;
   // Near the goal, where the controller would not leave a hold (its resume_ratio) and no recorded
   // cycle is predicted to bring the object nearer, an untried k-NN action is a gamble with the
   // object; keeping the release pose is what holding does.
   if (!policy.library.empty() &&
-      sim.task().goal_ratio(sim.object_state(), goal) <= policy.library.params().stay_ratio) {
-    GaitPoses stay;
-    stay.pose.fill(sim.targets());
-    return stay;
-  }
+      sim.task().goal_ratio(sim.object_state(), goal) <= library.stay_ratio)
+    return staying_poses(sim);
   return decode_action(policy.basis, hand, policy.policy.action(policy_state(sim, goal)));
 }
 

@@ -10,8 +10,9 @@
 
 namespace fg {
 
-/// The stored action of `policy` for the simulation's state and goal: the recorded cycle its
-/// library chooses; where it chooses none, the current targets as all three poses (a cycle that
+/// The stored action of `policy` for the simulation's state and goal: the current targets as
+/// all three poses (a cycle that stays) while the object moves faster than the library's
+/// settle_speed; else the recorded cycle its library chooses; where it chooses none, the current targets as all three poses (a cycle that
 /// stays) when the object is within the library's stay_ratio of the goal, else the k-NN's
 /// action decoded.
 GaitPoses stored_poses(const PolicyFile& policy, const HandModel& hand, const Simulation& sim,

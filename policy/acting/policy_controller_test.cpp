@@ -82,6 +82,30 @@ TEST(StoredPoses, TheHandStaysWhereNothingBetterIsKnownWithinTheStayRatio) {
               stored_poses(knn_only, assets.hand, sim, near));
 }
 
+// While the ball rolls faster than settle_speed the hand waits a cycle instead of replaying the
+// record the library chooses; once it is slower, or with settle_speed 0, the record runs.
+TEST(StoredPoses, TheHandWaitsForARollingBallToSettle) {
+  const Assets assets = load_assets(FG_ASSETS_DIR, "ball");
+  PolicyFile policy = load_policy_file(shipped_policy_path(assets), assets);
+  Simulation sim(assets.hand, assets.world, *assets.task, assets.start_pose());
+  const Goal far = rotation_goal_about_x(*assets.task, 1.0);
+  CycleLibraryParams params = policy.library.params();
+  params.settle_speed = 0.03;
+  policy.library.set_params(params);
+  const GaitPoses at_rest = stored_poses(policy, assets.hand, sim, far);
+  EXPECT_FALSE(at_rest.pose[1] == sim.targets()) << "the library chose a record at rest";
+
+  sim.push_object(Eigen::Vector3d(0.006, 0, 0), Eigen::Vector3d::Zero());  // 10 cm/s for 60 g
+  sim.step();
+  ASSERT_GT(sim.object_state().linear_velocity.norm(), params.settle_speed);
+  const GaitPoses rolling = stored_poses(policy, assets.hand, sim, far);
+  for (const JointVector& pose : rolling.pose) EXPECT_EQ(pose, sim.targets());
+
+  params.settle_speed = 0;
+  policy.library.set_params(params);
+  EXPECT_FALSE(stored_poses(policy, assets.hand, sim, far).pose[1] == sim.targets());
+}
+
 // A cycle that stays keeps the ball where it is: the hand is at rest in its start pose, so
 // tracking the same targets through approach, actuate and release moves nothing.
 TEST(StoredPoses, ACycleThatStaysLeavesTheBallInPlace) {

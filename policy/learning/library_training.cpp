@@ -54,6 +54,7 @@ LibraryStage LibraryTrainer::run_stage(int stage, PolicyFile& policy) const {
   // record to replay (measured: a library grown with stays did worse, README).
   CycleLibraryParams acting = policy.library.params();
   acting.stay_ratio = 0;
+  acting.settle_speed = 0;
   acting.fallback_margin = params_.fallback_margin;
   acting.max_distance = params_.max_distance;
   policy.library.set_params(acting);
