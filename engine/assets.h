@@ -18,9 +18,12 @@ struct TaskEntry {
   /// What its goal is, so goal options can name the task they imply.
   GoalKind goal_kind;
   std::unique_ptr<Task> (*make)(TaskConfig config);
+  /// Whether a goal can name one of its object's faces (Task::face_count), so --goal-face can
+  /// name the task it implies.
+  bool has_faces = false;
 };
 
-/// The registered tasks, in menu order (knob, ball, jar).
+/// The registered tasks, in menu order (knob, ball, jar, box).
 const std::vector<TaskEntry>& registered_tasks();
 
 /// The task commands use when none is given: the first registered one.

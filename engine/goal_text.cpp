@@ -38,6 +38,15 @@ std::vector<double> parse_number_list(const std::string& text, size_t n,
 
 namespace {
 
+// The registered tasks whose goal is of this kind, as "a, b".
+std::string tasks_of(GoalKind kind) {
+  std::string out;
+  for (const TaskEntry& t : registered_tasks()) {
+    if (t.goal_kind == kind) out += (out.empty() ? "" : ", ") + std::string(t.name);
+  }
+  return out;
+}
+
 // The first registered task whose goal is of this kind (the options name a kind of goal).
 std::string first_task_of(GoalKind kind) {
   for (const TaskEntry& t : registered_tasks()) {
@@ -46,11 +55,11 @@ std::string first_task_of(GoalKind kind) {
   return "";
 }
 
-// The registered tasks whose goal is of this kind, as "a, b".
-std::string tasks_of(GoalKind kind) {
+// The registered tasks whose goals can name a face, as "a, b".
+std::string tasks_with_faces() {
   std::string out;
   for (const TaskEntry& t : registered_tasks()) {
-    if (t.goal_kind == kind) out += (out.empty() ? "" : ", ") + std::string(t.name);
+    if (t.has_faces) out += (out.empty() ? "" : ", ") + std::string(t.name);
   }
   return out;
 }
@@ -63,16 +72,28 @@ GoalOptionHelp goal_option_help() {
   return {
       "Angle goal (" + angle_tasks + "): rad, absolute; the object starts at 0",
       "Pose goal (" + pose_tasks + "): orientation w,x,y,z (hand frame, rotation from the start)",
-      "Pose goal (" + pose_tasks + "): offset x,y,z (m, hand frame, from the start position)"};
+      "Pose goal (" + pose_tasks + "): offset x,y,z (m, hand frame, from the start position)",
+      "Pose goal (" + tasks_with_faces() +
+          "): turn face N (1-6, numbered as on a die) toward the viewer (the task file's "
+          "goal.view_direction)"};
 }
 
 std::string GoalText::implied_task() const {
+  if (face) {
+    const std::string faces = tasks_with_faces();
+    return faces.substr(0, faces.find(','));
+  }
   if (!quat.empty() || !pos.empty()) return first_task_of(GoalKind::kPose);
   return angle ? first_task_of(GoalKind::kAngle) : "";
 }
 
 Goal GoalText::resolve(const Task& task, std::optional<uint64_t> random_seed) const {
   const bool angle_goal = task.goal_kind() == GoalKind::kAngle;
+  if (face && task.face_count() == 0)
+    throw std::invalid_argument("--goal-face applies to tasks whose object has numbered faces (" +
+                                tasks_with_faces() + "); the " + task.name() + " has none");
+  if (face && !quat.empty())
+    throw std::invalid_argument("--goal-face and --goal-quat both give the orientation: give one");
   if (angle_goal && (!quat.empty() || !pos.empty())) {
     throw std::invalid_argument("--goal-quat/--goal-pos apply to tasks with a pose goal (" +
                                 tasks_of(GoalKind::kPose) + "); use --goal ANGLE for the " +
@@ -88,7 +109,13 @@ Goal GoalText::resolve(const Task& task, std::optional<uint64_t> random_seed) co
     g = task.sample_goal(rng);
   }
   if (angle) g.angle = *angle;
-  if (!quat.empty()) {
+  if (face) {
+    try {
+      g.rotation = task.face_goal(*face).rotation;
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("--goal-face: ") + e.what());
+    }
+  } else if (!quat.empty()) {
     const auto q = parse_number_list(quat, 4, "--goal-quat");
     const Eigen::Quaterniond r(q[0], q[1], q[2], q[3]);
     if (r.norm() < kMinDirectionNorm)

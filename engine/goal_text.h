@@ -15,29 +15,36 @@ namespace fg {
 /// Parses "a,b,c" into exactly n finite numbers; throws std::invalid_argument naming `option`.
 std::vector<double> parse_number_list(const std::string& text, size_t n, const std::string& option);
 
-/// --goal, --goal-quat and --goal-pos as given.
+/// --goal, --goal-quat, --goal-pos and --goal-face as given.
 struct GoalText {
   std::optional<double> angle;
   std::string quat;
   std::string pos;
+  std::optional<int> face;
 
   /// True when any goal option was given.
-  bool given() const { return angle.has_value() || !quat.empty() || !pos.empty(); }
+  bool given() const {
+    return angle.has_value() || !quat.empty() || !pos.empty() || face.has_value();
+  }
   /// The task the options are for (the first registered task with an angle goal for --goal,
-  /// with a pose goal for --goal-quat/--goal-pos), or "" when none was given.
+  /// with faces for --goal-face, with a pose goal for --goal-quat/--goal-pos), or "" when none
+  /// was given.
   std::string implied_task() const;
-  /// The goal these options describe for `task`: explicit (an explicit ball goal leaves the part
-  /// not given at the start: identity, zero), else drawn from the task's range with
+  /// The goal these options describe for `task`: explicit (an explicit pose goal leaves the part
+  /// not given at the start: identity, zero; --goal-face gives the orientation that shows the
+  /// face, Task::face_goal), else drawn from the task's range with
   /// `random_seed` when given, else the task's default. Checked against the range; throws
   /// std::invalid_argument with a one-line reason.
   Goal resolve(const Task& task, std::optional<uint64_t> random_seed = std::nullopt) const;
 };
 
-/// The help of --goal, --goal-quat and --goal-pos, naming the registered tasks of each goal kind.
+/// The help of --goal, --goal-quat, --goal-pos and --goal-face, naming the registered tasks
+/// each applies to.
 struct GoalOptionHelp {
   std::string angle;
   std::string quat;
   std::string pos;
+  std::string face;
 };
 
 /// The goal options' help, the same for the CLI and the viewer.

@@ -34,7 +34,7 @@ TEST(GoalText, GoalsForTheKnob) {
   EXPECT_NE(error_of(a, *knob.task).find("knob goal angle 99 rad is outside"), std::string::npos);
   a = GoalText{};
   a.quat = "1,0,0,0";
-  EXPECT_NE(error_of(a, *knob.task).find("apply to tasks with a pose goal (ball)"),
+  EXPECT_NE(error_of(a, *knob.task).find("apply to tasks with a pose goal (ball, box)"),
             std::string::npos);
 }
 
@@ -69,6 +69,33 @@ TEST(GoalText, GoalsForTheBall) {
             std::string::npos);
 }
 
+TEST(GoalText, GoalsThatNameAFace) {
+  const Assets box = load_assets(FG_ASSETS_DIR, "box");
+  const Assets ball = load_assets(FG_ASSETS_DIR, "ball");
+  const Task& task = *box.task;
+  GoalText a;
+  a.face = 2;
+  EXPECT_TRUE(a.given());
+  EXPECT_EQ(a.implied_task(), "box");
+  Goal g = a.resolve(task);
+  EXPECT_TRUE(g.rotation.isApprox(task.face_goal(2).rotation));
+  EXPECT_EQ(g.offset, Eigen::Vector3d::Zero());
+  a.pos = "0.003,0,0";
+  g = a.resolve(task);
+  EXPECT_TRUE(g.rotation.isApprox(task.face_goal(2).rotation));
+  EXPECT_EQ(g.offset, Eigen::Vector3d(0.003, 0, 0));
+  a.face = 7;
+  EXPECT_NE(error_of(a, task).find("--goal-face: box face 7: expected 1 to 6"), std::string::npos);
+  a.face = 3;
+  a.quat = "1,0,0,0";
+  EXPECT_NE(error_of(a, task).find("give one"), std::string::npos);
+  a.quat.clear();
+  EXPECT_NE(error_of(a, *ball.task)
+                .find("--goal-face applies to tasks whose object has numbered "
+                      "faces (box); the ball has none"),
+            std::string::npos);
+}
+
 }  // namespace
 
 // The options' help is made from the registry, so a new task appears there without an edit.
@@ -79,6 +106,7 @@ TEST(GoalText, OptionHelpNamesEveryRegisteredTaskOfItsGoalKind) {
     EXPECT_EQ(help.angle.find(t.name) != std::string::npos, angle) << t.name;
     EXPECT_EQ(help.quat.find(t.name) != std::string::npos, !angle) << t.name;
     EXPECT_EQ(help.pos.find(t.name) != std::string::npos, !angle) << t.name;
+    EXPECT_EQ(help.face.find(t.name) != std::string::npos, t.has_faces) << t.name;
   }
 }
 

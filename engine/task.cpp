@@ -27,12 +27,29 @@ Goal Task::goal_from_json(const JsonReader& r) const {
     g.angle = r.at("angle").number();
     return g;
   }
+  // A face names the orientation; an offset may go with it.
+  if (r.has("face")) {
+    const JsonReader face = r.at("face");
+    try {
+      g = face_goal(static_cast<int>(face.integer_in(1, std::max(1, face_count()))));
+    } catch (const std::invalid_argument& e) {
+      face.fail(e.what());
+    }
+    if (r.has("quat")) r.at("quat").fail("expected either \"face\" or \"quat\", not both");
+    if (r.has("pos")) g.offset = r.at("pos").vector3();
+    return g;
+  }
   const auto q = r.at("quat").numbers<4>();
   const Eigen::Quaterniond rotation(q[0], q[1], q[2], q[3]);
   if (rotation.norm() < kMinDirectionNorm) r.at("quat").fail("expected a non-zero quaternion");
   g.rotation = rotation.normalized();
   g.offset = r.at("pos").vector3();
   return g;
+}
+
+Goal Task::face_goal(int face) const {
+  throw std::invalid_argument("task " + name() + " has no faces to ask for (face " +
+                              std::to_string(face) + ")");
 }
 
 void Task::require_shape(const std::string& shape) const {

@@ -133,14 +133,24 @@ class Task {
   virtual const AngleGoalSpec* angle_goal() const { return nullptr; }
   /// The pose goal of a GoalKind::kPose task; nullptr for any other.
   virtual const PoseGoalSpec* pose_goal() const { return nullptr; }
+  /// Edge lengths along the object's own x, y, z (m) when it is a box; nullptr for any other
+  /// shape (the viewer draws and picks a sphere of TaskConfig::object_radius or the hinged
+  /// cylinder of angle_goal()).
+  virtual const Eigen::Vector3d* box_size() const { return nullptr; }
   /// The rolling and spinning resistance of the hand's contacts with the object.
   virtual ContactResistance contact_resistance() const { return {}; }
+  /// How many faces a goal can name (`--goal-face`, a goals file's "face"); 0: none.
+  virtual int face_count() const { return 0; }
+  /// The goal that shows `face` (1..face_count()) to the viewer; throws std::invalid_argument
+  /// naming the task when it has no such face.
+  virtual Goal face_goal(int face) const;
   /// JSON pointers (RFC 6901) of the task file's fields that say what is asked of a policy, not
   /// what it was trained on: the goal range, the default goal, the hold tolerance. A policy's
   /// asset hash leaves them out, so a trained policy stays valid when they change (a retrain
   /// may differ).
   virtual std::vector<std::string> asked_fields() const { return {}; }
-  /// The goal as JSON, as in a goals file: {"angle"} or {"quat" (w, x, y, z), "pos"}.
+  /// The goal as JSON, as in a goals file: {"angle"} or {"quat" (w, x, y, z), "pos"} (a goals
+  /// file may give {"face"} and optionally "pos" instead, for a task with faces).
   nlohmann::json goal_json(const Goal& g) const;
   /// The inverse of goal_json (not range-checked); throws AssetError naming the field.
   Goal goal_from_json(const JsonReader& r) const;

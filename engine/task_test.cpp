@@ -243,15 +243,17 @@ TEST(BallTask, RelativeRotationIsTheSameForTheSameRollFromAnyGoal) {
   }
 }
 
-TEST(RegisteredTasks, KnobBallJar) {
-  ASSERT_EQ(registered_tasks().size(), 3u);
+TEST(RegisteredTasks, KnobBallJarBox) {
+  ASSERT_EQ(registered_tasks().size(), 4u);
   EXPECT_STREQ(registered_tasks()[0].name, "knob");
   EXPECT_STREQ(registered_tasks()[1].name, "ball");
   EXPECT_STREQ(registered_tasks()[2].name, "jar");
-  EXPECT_EQ(registered_task_names(), "knob, ball, jar");
+  EXPECT_STREQ(registered_tasks()[3].name, "box");
+  EXPECT_EQ(registered_task_names(), "knob, ball, jar, box");
   for (const TaskEntry& e : registered_tasks()) {
     const auto task = e.make(load_task_config(kAssets + "/tasks/" + e.name + ".json"));
     EXPECT_EQ(task->name(), e.name);
+    EXPECT_EQ(e.has_faces, task->face_count() > 0) << e.name;
   }
 }
 

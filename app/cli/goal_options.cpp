@@ -7,6 +7,7 @@ void GoalOptions::add_to(CLI::App& cmd) {
   cmd.add_option("--goal", angle, help.angle);
   cmd.add_option("--goal-quat", quat, help.quat);
   cmd.add_option("--goal-pos", pos, help.pos);
+  cmd.add_option("--goal-face", face, help.face);
 }
 
 }  // namespace fg::cli

@@ -13,7 +13,7 @@ namespace fg::cli {
 
 /// Raw goal options as given on the command line (resolved by GoalText::resolve).
 struct GoalOptions : GoalText {
-  /// Registers --goal, --goal-quat and --goal-pos on `cmd`.
+  /// Registers --goal, --goal-quat, --goal-pos and --goal-face on `cmd`.
   void add_to(CLI::App& cmd);
 };
 

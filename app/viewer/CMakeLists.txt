@@ -33,7 +33,7 @@ if(FINGERGAIT_TESTS)
   target_link_libraries(fg_png_check PRIVATE PkgConfig::VIEWER_STB)
 
   # The real viewer under Xvfb: a screenshot of each task; skipped (77) without xvfb-run.
-  foreach(task knob ball jar)
+  foreach(task knob ball jar box)
     add_test(NAME viewer_smoke_${task}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer_smoke_test.sh $<TARGET_FILE:fingergait>
                      $<TARGET_FILE:fg_png_check> ${task} ${CMAKE_CURRENT_BINARY_DIR}/smoke)

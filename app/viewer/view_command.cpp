@@ -76,6 +76,7 @@ void add_view_command(CLI::App& app, std::function<int()>& action) {
   cmd->add_option("--goal", o->goal.angle, goal_help.angle);
   cmd->add_option("--goal-quat", o->goal.quat, goal_help.quat);
   cmd->add_option("--goal-pos", o->goal.pos, goal_help.pos);
+  cmd->add_option("--goal-face", o->goal.face, goal_help.face);
   cmd->add_flag("--demo", o->demo,
                 "Demo: a random goal at the start and a new one each time the current one is "
                 "held for the task's eval hold_seconds, after its eval seconds, or after a drop");

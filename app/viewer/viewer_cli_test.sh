@@ -76,7 +76,9 @@ expect_refused "knob goal angle 9 rad is outside" view --task knob --goal 9
 headless view --assets "$assets" --goal 9
 expect_refused "knob goal angle 9 rad is outside" view --goal 9
 headless view --task knob --assets "$assets" --goal-pos 0,0,0
-expect_refused "apply to tasks with a pose goal (ball)" view --task knob --goal-pos 0,0,0
+expect_refused "apply to tasks with a pose goal (ball, box)" view --task knob --goal-pos 0,0,0
+headless view --task box --assets "$assets" --goal-face 9
+expect_refused "--goal-face: box face 9: expected 1 to 6" view --task box --goal-face 9
 headless view --task ball --assets "$assets" --goal-quat 1,0,0 --no-refine
 expect_refused "expected 4 comma-separated numbers" view --task ball --goal-quat 1,0,0
 headless view --task knob --assets "$assets" --goal abc

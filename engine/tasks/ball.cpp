@@ -20,33 +20,12 @@ ObjectFeatures BallTask::policy_features(const ObjectState& s, const Goal& g) co
   return f;
 }
 
-namespace {
-
-class SphereBody : public ObjectBody {
- public:
-  SphereBody(const ObjectBuildContext& c, const TaskConfig& config) {
-    const Eigen::Isometry3d& H = c.hand_to_world;
-    geom_ = dCreateSphere(c.space, config.object_radius);
-    dMass mass;
-    dMassSetSphereTotal(&mass, config.object_mass, config.object_radius);
-    // The ball starts in the hand frame's orientation, so its identity is the hand's.
-    start_rotation_ = H.linear();
-    body_ = create_rigid_body(c, geom_, mass, H * config.object_position, start_rotation_);
-  }
-  ::dxBody* body() const override { return body_; }
-  ::dxGeom* geom() const override { return geom_; }
-  Eigen::Matrix3d start_rotation() const override { return start_rotation_; }
-
- private:
-  dBodyID body_ = nullptr;
-  dGeomID geom_ = nullptr;
-  Eigen::Matrix3d start_rotation_;
-};
-
-}  // namespace
-
 std::unique_ptr<ObjectBody> BallTask::build_object(const ObjectBuildContext& c) const {
-  return std::make_unique<SphereBody>(c, config());
+  const TaskConfig& tc = config();
+  dGeomID geom = dCreateSphere(c.space, tc.object_radius);
+  dMass mass;
+  dMassSetSphereTotal(&mass, tc.object_mass, tc.object_radius);
+  return make_free_body(c, geom, mass, tc.object_position);
 }
 
 }  // namespace fg

@@ -3,6 +3,7 @@
 
 #include "engine/assets.h"
 #include "engine/tasks/ball.h"
+#include "engine/tasks/box.h"
 #include "engine/tasks/jar.h"
 #include "engine/tasks/knob.h"
 
@@ -22,6 +23,7 @@ const std::vector<TaskEntry>& registered_tasks() {
       {"knob", GoalKind::kAngle, &make_task<KnobTask>},
       {"ball", GoalKind::kPose, &make_task<BallTask>},
       {"jar", GoalKind::kAngle, &make_task<JarTask>},
+      {"box", GoalKind::kPose, &make_task<BoxTask>, /*has_faces=*/true},
   };
   return tasks;
 }

@@ -1,6 +1,7 @@
 // libFuzzer harness of goal text: the goals file of `eval --goals-file` (load_goals_file, one
-// JSON goal per line) for the knob and the ball, the first line as a number list
-// (parse_number_list, as `--targets` reads it) and the first two lines as the ball's
+// JSON goal per line) for the knob, the ball and the box (whose goals may name a face), the first
+// line as a number list (parse_number_list, as `--targets` reads it) and the first two lines as the
+// ball's
 // `--goal-quat` and `--goal-pos` (GoalText::resolve). The goals file refuses with an AssetError,
 // goal text with std::invalid_argument; anything else is a finding.
 
@@ -14,8 +15,9 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const fg::Assets knob = fg::load_assets(fg::fuzz::shipped_assets(), "knob");
   static const fg::Assets ball = fg::load_assets(fg::fuzz::shipped_assets(), "ball");
+  static const fg::Assets box = fg::load_assets(fg::fuzz::shipped_assets(), "box");
   const std::string path = fg::fuzz::write_file("goals.jsonl", data, size);
-  for (const fg::Assets* assets : {&knob, &ball}) {
+  for (const fg::Assets* assets : {&knob, &ball, &box}) {
     fg::fuzz::expect_asset_error_only([&] { (void)fg::load_goals_file(path, *assets->task); });
   }
   const std::string text(reinterpret_cast<const char*>(data), size);

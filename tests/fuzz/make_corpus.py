@@ -117,6 +117,7 @@ def main():
           variant(ball, lambda d: [d.pop(k) for k in ("refine", "aggregate", "perturb")]))
     write("task", "knob_unknown_pose.json",
           variant(knob, lambda d: d["hand"].update(start_pose="nowhere")))
+    write("task", "box.json", (ASSETS / "tasks" / "box.json").read_text())
     write("task", "ball_far_default.json",
           variant(ball, lambda d: d["goal"].update(default_quat=[0.0, 1.0, 0.0, 0.0])))
 
@@ -202,6 +203,7 @@ def main():
     write("goals", "ball.jsonl",
           '{"quat": [0.92, 0.38, 0, 0], "pos": [0, 0.005, 0]}\n'
           '{"quat": [1, 0, 0, 0], "pos": [0, 0, 0]}\n')
+    write("goals", "box.jsonl", '{"face": 2}\n{"face": 6, "pos": [0.003, 0, 0]}\n')
     write("goals", "goal_text.txt", "0.92,0.38,0,0\n0,0.005,0\n")
     write("goals", "bad_line.jsonl", '{"angle": 1.0}\n{"angle": \n')
 
@@ -210,6 +212,7 @@ def main():
     write("assets_sim", "knob_unchanged", b"\x00")
     write("assets_sim", "ball_unchanged", b"\x01")
     write("assets_sim", "jar_unchanged", b"\x02")
+    write("assets_sim", "box_unchanged", b"\x03")
     for i in range(6):
         data = bytes([i % 2]) + bytes(rng.randrange(256) for _ in range(11 * (1 + i % 3)))
         write("assets_sim", f"random_{i}", data)

@@ -28,12 +28,14 @@ PullObject pull_object(const Task& task) {
     o.height = hinge->height;
     o.friction_torque = hinge->friction_torque;
   }
+  if (const Eigen::Vector3d* size = task.box_size()) o.box_size = *size;
   return o;
 }
 
 std::optional<double> intersect_object(const Ray& ray, const PullObject& object,
                                        const Eigen::Isometry3d& pose) {
   if (object.hinged) return intersect_cylinder(ray, pose, object.radius, object.height / 2);
+  if (object.box_size.minCoeff() > 0) return intersect_box(ray, pose, object.box_size / 2);
   return intersect_sphere(ray, pose.translation(), object.radius);
 }
 
@@ -61,12 +63,20 @@ Matrix3d point_mass(const PullObject& object, const Eigen::Isometry3d& pose,
   const double m = object.mass;
   const double r = object.radius;
   if (!object.hinged) {
-    // A force f at offset o accelerates the point by f / m + (I^-1 (o x f)) x o; for a solid
-    // sphere (ODE's dMassSetSphereTotal) I is 2/5 m r^2 about every axis.
-    const double inertia = 0.4 * m * r * r;
-    const Matrix3d inverse =
-        Matrix3d::Identity() / m +
-        (offset.squaredNorm() * Matrix3d::Identity() - offset * offset.transpose()) / inertia;
+    // A force f at offset o accelerates the point by f / m + (I^-1 (o x f)) x o, that is by
+    // (1 / m - [o]x I^-1 [o]x) f, with the world inertia I of a solid sphere (ODE's
+    // dMassSetSphereTotal: 2/5 m r^2 about every axis) or a solid box (dMassSetBoxTotal:
+    // m (b^2 + c^2) / 12 about its local x, and so on).
+    Matrix3d inertia = 0.4 * m * r * r * Matrix3d::Identity();
+    const Vector3d s = object.box_size;
+    if (s.minCoeff() > 0) {
+      const Vector3d sq = s.cwiseProduct(s);
+      const Vector3d body(sq.y() + sq.z(), sq.x() + sq.z(), sq.x() + sq.y());
+      inertia = pose.linear() * (m / 12 * body).asDiagonal() * pose.linear().transpose();
+    }
+    Matrix3d cross;
+    cross << 0, -offset.z(), offset.y(), offset.z(), 0, -offset.x(), -offset.y(), offset.x(), 0;
+    const Matrix3d inverse = Matrix3d::Identity() / m - cross * inertia.inverse() * cross;
     return inverse.inverse();
   }
   // On the hinge only the tangent axis x offset moves: inertia over the lever squared along it,

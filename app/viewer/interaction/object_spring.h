@@ -61,21 +61,24 @@ struct ObjectMotion {
   Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();
 };
 
-/// What the pull needs of the task's object: its size and mass, and whether it is a free sphere
-/// or a capped cylinder on a hinge along its local z, with the hinge's dry friction.
+/// What the pull needs of the task's object: its size and mass, and whether it is a free sphere,
+/// a free box or a capped cylinder on a hinge along its local z, with the hinge's dry friction.
 struct PullObject {
   double radius = 0.03;
   double mass = 0.1;
   bool hinged = false;
+  /// A free box's edge lengths along its local x, y, z (m); zero for any other object.
+  Eigen::Vector3d box_size = Eigen::Vector3d::Zero();
   /// The hinged cylinder's height (m) and its hinge's dry friction torque (N·m).
   double height = 0.0;
   double friction_torque = 0.0;
 };
 
-/// The task's object: the hinged cylinder of its angle goal (Task::angle_goal), else a sphere.
+/// The task's object: the hinged cylinder of its angle goal (Task::angle_goal), its box
+/// (Task::box_size), else a sphere.
 PullObject pull_object(const Task& task);
 
-/// Nearest t >= 0 where the ray enters the object at `pose` (sphere or capped cylinder).
+/// Nearest t >= 0 where the ray enters the object at `pose` (sphere, box or capped cylinder).
 std::optional<double> intersect_object(const Ray& ray, const PullObject& object,
                                        const Eigen::Isometry3d& pose);
 

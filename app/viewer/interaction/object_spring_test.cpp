@@ -208,6 +208,54 @@ TEST(ObjectSpring, TheKnobsSpringTurnsItAndCarriesTheHingeFriction) {
       1e-12);
 }
 
+PullObject box_object() {
+  PullObject o;
+  o.box_size = Vector3d(0.04, 0.05, 0.03);
+  o.radius = 0.5 * o.box_size.norm();
+  o.mass = 0.06;
+  return o;
+}
+
+TEST(ObjectSpring, GrabsTheBoxOnTheFaceTheRayMeets) {
+  const PullObject object = box_object();
+  const Isometry3d pose = pose_at(Vector3d(0.05, 0.02, 0.3));
+  // Straight down the box's local -z, off centre: it enters the +z face at that point.
+  const Vector3d on_face(0.01, -0.015, 0.015);
+  const Vector3d down = -pose.linear().col(2);
+  const Ray ray{pose * on_face - 0.2 * down, down};
+  const auto pull = start_pull(ray, object, pose);
+  ASSERT_TRUE(pull);
+  EXPECT_LT((pull->local_point - on_face).norm(), 1e-12);
+  // Past the 4 cm edge along x it misses, though inside the bounding sphere.
+  const Ray beside{pose * Vector3d(0.021, 0, 0.015) - 0.2 * down, down};
+  EXPECT_FALSE(start_pull(beside, object, pose));
+}
+
+// At the centre of the box's +z face a pull along the normal moves the whole mass; one along the
+// box's x also turns it about y: 1/m + (c/2)^2 / I_yy with I_yy = m (a^2 + c^2) / 12.
+TEST(ObjectSpring, TheBoxsSpringIsItsMassAlongTheNormalAndLessAcross) {
+  const PullObject object = box_object();
+  const double m = object.mass;
+  const Vector3d s = object.box_size;
+  const SpringParams params;
+  const double w = params.omega;
+  ObjectMotion motion;
+  motion.pose = pose_at(Vector3d(0, 0, 0.3));
+  ObjectPull pull;
+  pull.local_point = Vector3d(0, 0, s.z() / 2);
+  const Vector3d grab = pull.grab_point(motion.pose);
+  const Vector3d normal = motion.pose.linear().col(2), along_x = motion.pose.linear().col(0);
+  pull.target = grab + 0.01 * normal;
+  EXPECT_LT((pull_force(pull, object, motion, kDt, params) - m * w * w * 0.01 * normal).norm(),
+            1e-12);
+  const double inertia_y = m * (s.x() * s.x() + s.z() * s.z()) / 12;
+  const double lever = s.z() / 2;
+  const double felt = 1 / (1 / m + lever * lever / inertia_y);
+  pull.target = grab + 0.01 * along_x;
+  EXPECT_LT((pull_force(pull, object, motion, kDt, params) - felt * w * w * 0.01 * along_x).norm(),
+            1e-12);
+}
+
 TEST(ObjectSpring, TheForceIsClampedKeepingItsDirection) {
   for (const PullObject& object : {ball_object(), knob_object()}) {
     SpringParams params;
@@ -348,6 +396,23 @@ bool drag_rim_round(Session& s, double drag) {
   const Vector3d aim = grab + drag * axis.cross(grab - centre).normalized();
   s.pull_to(Ray{eye, (aim - eye).normalized()});
   return true;
+}
+
+// The box is grabbed where the camera sees it and lifted out of the hand by a drag up the
+// screen (the fixed cycle moves the fingers meanwhile), and nothing blows up.
+TEST(PullSessionBox, ADragLiftsTheBox) {
+  Session s(default_assets_dir(), "box");
+  s.use_fixed_cycle();
+  const Vector3d start = s.episode().sim().object_pose().translation();
+  const OrbitCamera c = default_camera(s.episode().sim());
+  const Ray ray{c.eye(), (start - c.eye()).normalized()};
+  ASSERT_TRUE(s.begin_pull(ray)) << "the hand hides the box from the default camera";
+  const Vector3d aim = s.pull()->target + Vector3d(0, 0, 0.12);
+  s.pull_to(Ray{ray.origin, (aim - ray.origin).normalized()});
+  for (int i = 0; i < 200; ++i) s.step();
+  EXPECT_GT(s.episode().sim().object_pose().translation().z() - start.z(), 0.03);
+  EXPECT_EQ(s.episode().sim().warnings().nan_resets, 0);
+  s.end_pull();
 }
 
 // The dial turns the way it is pulled, against the hinge friction and the fingers: compared

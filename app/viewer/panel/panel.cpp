@@ -408,6 +408,18 @@ bool Panel::goal_section(Session& session) {
                           : Eigen::Quaterniond::Identity();
     wanted.offset =
         Eigen::Vector3d(pose_offset_mm_[0], pose_offset_mm_[1], pose_offset_mm_[2]) / 1000;
+    // A face asked for by its label (Task::face_goal), as `--goal-face` does.
+    if (task.face_count() > 0) {
+      ImGui::TextColored(kGoalColor, "show face");
+      for (int face = 1; face <= task.face_count(); ++face) {
+        ImGui::SameLine(face == 1 ? 84.0f : 0.0f);
+        const std::string label = std::to_string(face) + "##face";
+        if (ImGui::Button(label.c_str())) {
+          wanted.rotation = task.face_goal(face).rotation;
+          apply = true;
+        }
+      }
+    }
     ImGui::TextColored(kCurrentColor, "error");
     ImGui::SameLine(84);
     ImGui::Text("%.3f: %.1f deg, %.1f mm", err, task.rotation_error(state, goal) * kDeg,

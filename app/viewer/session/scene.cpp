@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "app/viewer/interaction/object_spring.h"
+#include "engine/tasks/box.h"
 
 namespace fg::viewer {
 
@@ -23,6 +24,10 @@ const Vector4f kCurrent(0.88f, 0.16f, 0.12f, 1.0f);
 const Vector4f kGoal(1.0f, 0.82f, 0.10f, 1.0f);
 const Vector4f kWhite(0.96f, 0.96f, 0.93f, 1.0f);
 const Vector4f kHighlight(1.0f, 1.0f, 0.75f, 1.0f);
+// A small package: cardboard with printed labels.
+const Vector4f kCardboard(0.80f, 0.64f, 0.42f, 1.0f);
+const Vector4f kInk(0.12f, 0.10f, 0.09f, 1.0f);
+const Vector4f kGhostColor(1.0f, 0.84f, 0.1f, 0.6f);
 const std::array<Vector4f, 3> kAxisColors = {Vector4f(0.92f, 0.32f, 0.30f, 1),
                                              Vector4f(0.35f, 0.80f, 0.35f, 1),
                                              Vector4f(0.35f, 0.50f, 0.98f, 1)};
@@ -150,6 +155,56 @@ void add_hand(std::vector<DrawItem>& out, const Simulation& sim, bool transparen
   }
 }
 
+// Pips of face `face` (1..6) as on a die, on a grid of three by three across the face.
+std::vector<std::array<int, 2>> die_pips(int face) {
+  switch (face) {
+    case 1:
+      return {{0, 0}};
+    case 2:
+      return {{-1, -1}, {1, 1}};
+    case 3:
+      return {{-1, -1}, {0, 0}, {1, 1}};
+    case 4:
+      return {{-1, -1}, {-1, 1}, {1, -1}, {1, 1}};
+    case 5:
+      return {{-1, -1}, {-1, 1}, {0, 0}, {1, -1}, {1, 1}};
+    default:
+      return {{-1, -1}, {-1, 0}, {-1, 1}, {1, -1}, {1, 0}, {1, 1}};
+  }
+}
+
+// A box of edge lengths `size` at `pose` with its faces' labels: pips as on a die (face 1's
+// red), flat discs just above each face, so a person can tell its orientations apart.
+void add_box(std::vector<DrawItem>& out, const Eigen::Isometry3d& pose, const Vector3d& size,
+             const Vector4f& color, const Vector4f& pip_color, Pattern pattern) {
+  const Vector3d half = size / 2;
+  DrawItem box = item(Shape::kRoundedBox, model(pose), color);
+  box.params = Vector4f(static_cast<float>(half.x()), static_cast<float>(half.y()),
+                        static_cast<float>(half.z()), static_cast<float>(0.08 * half.minCoeff()));
+  box.pattern = pattern;
+  box.casts_shadow = pattern != Pattern::kGhost;
+  out.push_back(box);
+  for (int face = 1; face <= 6; ++face) {
+    const Vector3d n = box_face_normal(face);
+    int axis = 0;
+    n.cwiseAbs().maxCoeff(&axis);
+    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    const double spacing = 0.28 * std::min(size[u], size[v]);
+    const double radius = 0.09 * std::min(size[u], size[v]);
+    for (const auto& [a, b] : die_pips(face)) {
+      Vector3d local = n * half[axis];
+      local[u] += a * spacing;
+      local[v] += b * spacing;
+      Eigen::Isometry3d at_face = pose * frame_z_along(local, n);
+      Vector4f c = face == 1 ? Vector4f(0.80f, 0.12f, 0.10f, pip_color.w()) : pip_color;
+      DrawItem pip =
+          item(Shape::kSphere, model(at_face, Vector3d(radius, radius, 0.15 * radius)), c);
+      pip.casts_shadow = false;
+      out.push_back(pip);
+    }
+  }
+}
+
 void add_object(std::vector<DrawItem>& out, const Simulation& sim, const GizmoFrame& frame) {
   const TaskConfig& tc = sim.task().config();
   const Eigen::Isometry3d pose = sim.object_pose();
@@ -166,6 +221,8 @@ void add_object(std::vector<DrawItem>& out, const Simulation& sim, const GizmoFr
     dial.pattern = Pattern::kDial;
     dial.color2 = kCurrent;
     out.push_back(dial);
+  } else if (const Vector3d* size = sim.task().box_size()) {
+    add_box(out, pose, *size, kCardboard, kInk, Pattern::kPlain);
   } else {
     DrawItem sphere =
         item(Shape::kSphere, model(pose, Vector3d::Constant(tc.object_radius)), kCurrent);
@@ -204,15 +261,20 @@ void add_gizmo(std::vector<DrawItem>& out, const Episode& episode, const GoalGiz
     out.push_back(gizmo_part(sphere(g, GoalGizmo::kMarkerRadius * (h ? 1.25 : 1.0), kGoal), h));
     return;
   }
-  // Ghost ball at the goal (a yellow shell, clear in the middle) and two orientation triads: the
-  // goal's in yellow at the goal, the ball's own in red, so the two orientations compare at a
-  // glance.
+  // Ghost object at the goal (a yellow shell, clear in the middle; a box with its labels) and two
+  // orientation triads: the goal's in yellow at the goal, the object's own in red, so the two
+  // orientations compare at a glance.
   const Eigen::Isometry3d gp = gizmo.ghost_pose(goal);
-  DrawItem ghost = item(Shape::kSphere, model(gp, Vector3d::Constant(1.03 * fr.object_radius)),
-                        Vector4f(1.0f, 0.84f, 0.1f, 0.6f));
-  ghost.pattern = Pattern::kGhost;
-  ghost.casts_shadow = false;
-  out.push_back(ghost);
+  if (const Vector3d* size = episode.sim().task().box_size()) {
+    add_box(out, gp, 1.03 * *size, kGhostColor, Vector4f(0.45f, 0.32f, 0.02f, 0.8f),
+            Pattern::kGhost);
+  } else {
+    DrawItem ghost =
+        item(Shape::kSphere, model(gp, Vector3d::Constant(1.03 * fr.object_radius)), kGhostColor);
+    ghost.pattern = Pattern::kGhost;
+    ghost.casts_shadow = false;
+    out.push_back(ghost);
+  }
   add_triad(out, gp, fr.object_radius, kGoal, 0.0014);
   add_triad(out, episode.sim().object_pose(), fr.object_radius, kCurrent, 0.0010);
   for (int i = 0; i < 3; ++i) {

@@ -61,6 +61,33 @@ TEST(Scene, BallShowsGhostBallWithThreeRingsAndTwoArrows) {
   EXPECT_EQ(count(build_scene(s.episode(), s.gizmo(), t, GizmoState{}), Shape::kTorus), 0);
 }
 
+// The box and its ghost, each with its 21 pips (1 + 2 + ... + 6, as on a die), the goal's rings.
+TEST(Scene, BoxShowsItsLabelsAndAGhostBoxWithThem) {
+  Session s(default_assets_dir(), "box");
+  ViewToggles t;
+  const auto items = build_scene(s.episode(), s.gizmo(), t, GizmoState{});
+  EXPECT_EQ(count(items, Shape::kTorus), 3);
+  const Eigen::Vector3d half = *s.assets().task->box_size() / 2;
+  std::vector<DrawItem> boxes;
+  for (const DrawItem& d : items)
+    if (d.shape == Shape::kRoundedBox && d.params.x() < 0.9 * half.x() * 2) boxes.push_back(d);
+  // The palm is a rounded box too, far larger.
+  ASSERT_EQ(boxes.size(), 2u);
+  EXPECT_NEAR(boxes[0].params.x(), half.x(), 1e-6);
+  EXPECT_NEAR(boxes[0].params.z(), half.z(), 1e-6);
+  EXPECT_EQ(boxes[1].pattern, Pattern::kGhost);
+  const Eigen::Vector3f centre = boxes[0].model.block<3, 1>(0, 3);
+  const auto pips = std::count_if(items.begin(), items.end(), [&](const DrawItem& d) {
+    const double from_centre = (d.model.block<3, 1>(0, 3) - centre).norm();
+    return d.shape == Shape::kSphere && d.model.col(2).head<3>().norm() < 1e-3 &&
+           from_centre < 1.05 * s.assets().task->config().object_radius;
+  });
+  // The box's and the ghost's: the goal is the default, near the box.
+  EXPECT_EQ(pips, 42);
+  t.goal_gizmo = false;
+  EXPECT_EQ(count(build_scene(s.episode(), s.gizmo(), t, GizmoState{}), Shape::kTorus), 0);
+}
+
 // The scene's cylinders are the forearm, the dial of an angle goal, and what the task's object
 // declares: its scenery (a jar) and its decoration (a stand), each drawn once where it is.
 TEST(Scene, DrawsTheStandsAndSceneryTheTaskDeclares) {

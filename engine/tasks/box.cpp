@@ -1,0 +1,95 @@
+#include "engine/tasks/box.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include <ode/ode.h>
+
+#include "engine/json_reader.h"
+#include "engine/tasks/rigid_body.h"
+
+namespace fg {
+
+namespace {
+
+// How far object.radius may differ from half the box's diagonal (m): a tenth of a millimetre,
+// the rounding of a radius written by hand.
+constexpr double kRadiusSlack = 1e-4;
+
+}  // namespace
+
+Eigen::Vector3d box_face_normal(int face) {
+  switch (face) {
+    case 1:
+      return Eigen::Vector3d::UnitZ();
+    case 2:
+      return Eigen::Vector3d::UnitX();
+    case 3:
+      return Eigen::Vector3d::UnitY();
+    case 4:
+      return -Eigen::Vector3d::UnitY();
+    case 5:
+      return -Eigen::Vector3d::UnitX();
+    case 6:
+      return -Eigen::Vector3d::UnitZ();
+    default:
+      throw std::invalid_argument("box face " + std::to_string(face) + ": expected 1 to 6");
+  }
+}
+
+BoxTask::BoxTask(TaskConfig config) : FreeBodyTask(std::move(config), "free_box") {
+  const TaskConfig& c = this->config();
+  const JsonReader root(c.document, c.source_file);
+  const JsonReader object = root.at("object");
+  size_ = object.at("size").vector3_in(0.005, 0.3);
+  if (!(size_.minCoeff() > 0)) object.at("size").fail("expected three edge lengths > 0 m");
+  const double half_diagonal = 0.5 * size_.norm();
+  if (std::abs(c.object_radius - half_diagonal) > kRadiusSlack) {
+    std::ostringstream os;
+    os << "expected half the box's diagonal, " << half_diagonal << " m for object.size, got "
+       << c.object_radius << " m";
+    object.at("radius").fail(os.str());
+  }
+  const JsonReader view = root.at("goal").at("view_direction");
+  const Eigen::Vector3d v = view.vector3_in(-1, 1);
+  if (v.norm() < kMinDirectionNorm) view.fail("expected a non-zero direction x, y, z");
+  view_direction_ = v.normalized();
+}
+
+// Where the box lies in the hand matters (a cycle that tips it over one edge slides it along
+// another), so the k-NN is given what the ball's is: the hand-frame rotation still to do and the
+// offset. What else an orientation-dependent object needs is the library's (issue 27).
+ObjectFeatures BoxTask::policy_features(const ObjectState& s, const Goal& g) const {
+  ObjectFeatures f;
+  f.rotation = (s.orientation * g.rotation.conjugate()).normalized();
+  f.position = settings().position_scale * (s.position - g.offset);
+  return f;
+}
+
+Goal BoxTask::face_goal(int face) const {
+  const Eigen::Vector3d normal = box_face_normal(face);
+  Goal g;
+  g.rotation = Eigen::Quaterniond::FromTwoVectors(normal, view_direction_);
+  // FromTwoVectors picks an arbitrary axis for opposite vectors; the half-turn about the box's
+  // x (or y, for a normal along x) keeps the goal the same on every platform.
+  if (normal.dot(view_direction_) < -1 + 1e-12) {
+    const Eigen::Vector3d axis = normal.cross(Eigen::Vector3d::UnitX()).norm() > 0.5
+                                     ? normal.cross(Eigen::Vector3d::UnitX()).normalized()
+                                     : normal.cross(Eigen::Vector3d::UnitY()).normalized();
+    g.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, axis));
+  }
+  g.offset.setZero();
+  check_goal(g);
+  return g;
+}
+
+std::unique_ptr<ObjectBody> BoxTask::build_object(const ObjectBuildContext& c) const {
+  const TaskConfig& tc = config();
+  dGeomID geom = dCreateBox(c.space, size_.x(), size_.y(), size_.z());
+  dMass mass;
+  dMassSetBoxTotal(&mass, tc.object_mass, size_.x(), size_.y(), size_.z());
+  return make_free_body(c, geom, mass, tc.object_position);
+}
+
+}  // namespace fg
