@@ -133,6 +133,12 @@ class Task {
   virtual const AngleGoalSpec* angle_goal() const { return nullptr; }
   /// The pose goal of a GoalKind::kPose task; nullptr for any other.
   virtual const PoseGoalSpec* pose_goal() const { return nullptr; }
+  /// What of the object's orientation a cycle's outcome depends on, for the cycle library's
+  /// records: the identity for an object that rolls alike in any orientation (the default: the
+  /// ball, a hinged dial), the orientation itself for one that does not (the box).
+  virtual Eigen::Quaterniond library_orientation(const ObjectState& /*s*/) const {
+    return Eigen::Quaterniond::Identity();
+  }
   /// Edge lengths along the object's own x, y, z (m) when it is a box; nullptr for any other
   /// shape (the viewer draws and picks a sphere of TaskConfig::object_radius or the hinged
   /// cylinder of angle_goal()).

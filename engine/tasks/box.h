@@ -32,6 +32,10 @@ class BoxTask : public FreeBodyTask {
   /// Edge lengths along the box's own x, y, z (m; object.size).
   const Eigen::Vector3d& size() const { return size_; }
   const Eigen::Vector3d* box_size() const override { return &size_; }
+  /// The box's orientation: a cycle tips a box lying on one face differently from another.
+  Eigen::Quaterniond library_orientation(const ObjectState& s) const override {
+    return s.orientation;
+  }
   /// Unit direction from the box toward whoever looks at it, hand frame (goal.view_direction).
   const Eigen::Vector3d& view_direction() const { return view_direction_; }
 

@@ -41,7 +41,8 @@ Eigen::Vector3d rotation_vector(const Eigen::Quaterniond& q) {
 
 bool operator==(const CycleRecord& a, const CycleRecord& b) {
   return a.poses == b.poses && a.q == b.q && a.q_end == b.q_end && a.position == b.position &&
-         a.rotation == b.rotation && a.shift == b.shift && a.dropped == b.dropped;
+         a.rotation == b.rotation && a.shift == b.shift && a.dropped == b.dropped &&
+         a.orientation == b.orientation;
 }
 
 CycleLibraryParams load_cycle_library_params(const TaskConfig& task) {
@@ -49,6 +50,20 @@ CycleLibraryParams load_cycle_library_params(const TaskConfig& task) {
   CycleLibraryParams p;
   p.k = static_cast<int>(l.at("k").integer_in(1, 1024));
   p.position_weight = l.at("position_weight").number_in(0, 1e5);
+  if (l.has("orientation_weight"))
+    p.orientation_weight = l.at("orientation_weight").number_in(0, 1e3);
+  if (l.has("symmetries")) {
+    const JsonReader list = l.at("symmetries");
+    p.symmetries.assign(1, Eigen::Quaterniond::Identity());
+    for (size_t i = 0; i < list.array_size(); ++i) {
+      const JsonReader quat = list.at(i);
+      quat.expect_array_size(4);
+      const auto w = quat.numbers<4>();
+      const Eigen::Quaterniond g(w[0], w[1], w[2], w[3]);
+      if (std::abs(g.norm() - 1) > 1e-6) quat.fail("expected a unit quaternion w, x, y, z");
+      p.symmetries.push_back(g.normalized());
+    }
+  }
   p.distance_cost = l.at("distance_cost").number_in(0, 1e3);
   p.max_distance = l.at("max_distance").number_in(0, 1e6);
   p.drop_cost = l.at("drop_cost").number_in(0, 1e6);
@@ -82,23 +97,30 @@ void CycleLibrary::add(CycleRecord r) {
   put_on_grid(r.position);
   put_on_grid(r.rotation);
   put_on_grid(r.shift);
+  put_on_grid(r.orientation);
   for (JointVector& pose : r.poses.pose) put_on_grid(pose);
   rotations_.push_back(from_rotation_vector(r.rotation));
+  orientations_.push_back(from_rotation_vector(r.orientation));
   records_.push_back(std::move(r));
 }
 
-// The records' starts as points [P (q - mean), position_weight x], P the 8 principal directions
-// of the records' joints (orthonormal rows), searched in L2 by a k-d tree (nanoflann; 11
-// dimensions prune far better than 23). The library's distance ||dq|| + w ||dx|| is at least
-// the points' L2 distance, so the k nearest points bound the k-th distance D, and a radius-D
-// search holds every record within D: ranking those by the library's distance gives exactly
-// the brute-force result. The index also keeps each record's successors (the k records
+// The records' starts as points [P (q - mean), position_weight x, 2 orientation_weight o], P the
+// 8 principal directions of the records' joints (orthonormal rows), o the start orientation's
+// quaternion, searched in L2 by a k-d tree (nanoflann; 15 dimensions prune far better than 27).
+// With an orientation weight each record is a point for every symmetry g and sign of o g (a
+// quaternion and its negative are one rotation), else one point with o's part zero. Two unit
+// quaternions an angle t apart are 2 sin(t / 4) <= t / 2 apart, so the library's distance
+// ||dq|| + w ||dx|| + w_o t is at least the L2 distance of the nearest of a record's points:
+// the k records of the k x (points per record) nearest points bound the k-th distance D, and a
+// radius-D search holds every record within D, so ranking those by the library's distance gives
+// exactly the brute-force result. The index also keeps each record's successors (the k records
 // nearest to where it ended), found when the search first needs them, in an arena allocated
 // and zeroed with the index: a long run's memory stays flat as the search reaches new records
 // (a lazily grown cache took a ball soak from 163 to 214 MB in an hour).
 struct CycleLibrary::Index {
   static constexpr int kJointDirections = 8;
-  static constexpr int kDim = kJointDirections + 3;
+  static constexpr int kOrientation = kJointDirections + 3;
+  static constexpr int kDim = kOrientation + 4;
   using Point = std::array<double, kDim>;
   struct Points {
     std::vector<Point> p;
@@ -117,10 +139,14 @@ struct CycleLibrary::Index {
   static constexpr uint64_t kWriting = 1;
   static constexpr uint64_t kKnown = 2;
 
-  Index(const std::vector<CycleRecord>& records, double weight, int neighbours)
-      : position_weight(weight),
-        k(neighbours),
-        successor_count(std::min<size_t>(static_cast<size_t>(neighbours), records.size())),
+  Index(const std::vector<CycleRecord>& records, const std::vector<Eigen::Quaterniond>& starts,
+        const CycleLibraryParams& params)
+      : position_weight(params.position_weight),
+        orientation_weight(params.orientation_weight),
+        symmetries(params.symmetries),
+        points_per_record(params.orientation_weight > 0 ? 2 * params.symmetries.size() : 1),
+        k(params.k),
+        successor_count(std::min<size_t>(static_cast<size_t>(params.k), records.size())),
         successor_stride(1 + successor_count + (successor_count + 1) / 2),
         // Zeroed (kUnknown everywhere) and so resident from the start.
         successor_arena(new std::atomic<uint64_t>[records.size() * successor_stride]()),
@@ -137,22 +163,45 @@ struct CycleLibrary::Index {
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, kNumJoints, kNumJoints>> eigen(
         covariance);
     directions = eigen.eigenvectors().rightCols<kJointDirections>().transpose();
-    points.p.reserve(records.size());
-    for (const CycleRecord& r : records) points.p.push_back(point(r.q, r.position));
+    points.p.reserve(records.size() * points_per_record);
+    for (size_t i = 0; i < records.size(); ++i) {
+      const Point base = point(records[i].q, records[i].position, Eigen::Quaterniond::Identity());
+      if (points_per_record == 1) {
+        points.p.push_back(base);
+        continue;
+      }
+      for (const Eigen::Quaterniond& g : symmetries) {
+        const Eigen::Quaterniond o = (starts[i] * g).normalized();
+        for (const double sign : {1.0, -1.0}) {
+          Point p = base;
+          for (int c = 0; c < 4; ++c) p[kOrientation + c] = sign * orientation_part(o, c);
+          points.p.push_back(p);
+        }
+      }
+    }
     tree.buildIndex();
   }
   Index(const Index&) = delete;
   Index& operator=(const Index&) = delete;
-  Point point(const JointVector& q, const Eigen::Vector3d& x) const {
+  // Component c (w, x, y, z) of the orientation part of a point at orientation o.
+  double orientation_part(const Eigen::Quaterniond& o, int c) const {
+    return 2 * orientation_weight * (c == 0 ? o.w() : o.vec()[c - 1]);
+  }
+  Point point(const JointVector& q, const Eigen::Vector3d& x, const Eigen::Quaterniond& o) const {
     const Eigen::Matrix<double, kJointDirections, 1> c = directions * (q - mean);
-    Point p;
+    Point p{};
     for (int j = 0; j < kJointDirections; ++j) p[j] = c[j];
     for (int i = 0; i < 3; ++i) p[kJointDirections + i] = position_weight * x[i];
+    if (points_per_record > 1)
+      for (int i = 0; i < 4; ++i) p[kOrientation + i] = orientation_part(o, i);
     return p;
   }
-  size_t size() const { return points.p.size(); }
+  size_t size() const { return points.p.size() / points_per_record; }
 
   double position_weight;
+  double orientation_weight;
+  std::vector<Eigen::Quaterniond> symmetries;
+  size_t points_per_record;
   int k;
   // Record i's successors are the block of successor_stride words at i * successor_stride,
   // valid once its first word is kKnown: then successor_count distances (the bits of doubles)
@@ -169,13 +218,17 @@ struct CycleLibrary::Index {
 };
 
 CycleLibrary::CycleLibrary(const CycleLibrary& other)
-    : params_(other.params_), records_(other.records_), rotations_(other.rotations_) {}
+    : params_(other.params_),
+      records_(other.records_),
+      rotations_(other.rotations_),
+      orientations_(other.orientations_) {}
 
 CycleLibrary& CycleLibrary::operator=(const CycleLibrary& other) {
   if (this == &other) return *this;
   params_ = other.params_;
   records_ = other.records_;
   rotations_ = other.rotations_;
+  orientations_ = other.orientations_;
   index_.reset();
   return *this;
 }
@@ -183,7 +236,8 @@ CycleLibrary& CycleLibrary::operator=(const CycleLibrary& other) {
 CycleLibrary::CycleLibrary(CycleLibrary&& other) noexcept
     : params_(other.params_),
       records_(std::move(other.records_)),
-      rotations_(std::move(other.rotations_)) {}
+      rotations_(std::move(other.rotations_)),
+      orientations_(std::move(other.orientations_)) {}
 
 CycleLibrary& CycleLibrary::operator=(CycleLibrary&& other) noexcept {
   // Like any assignment, not while another thread uses this library: no lock needed.
@@ -191,6 +245,7 @@ CycleLibrary& CycleLibrary::operator=(CycleLibrary&& other) noexcept {
   params_ = other.params_;
   records_ = std::move(other.records_);
   rotations_ = std::move(other.rotations_);
+  orientations_ = std::move(other.orientations_);
   index_.reset();
   return *this;
 }
@@ -198,14 +253,30 @@ CycleLibrary& CycleLibrary::operator=(CycleLibrary&& other) noexcept {
 std::shared_ptr<const CycleLibrary::Index> CycleLibrary::index() const {
   const std::lock_guard<std::mutex> lock(index_mutex_);
   if (!index_ || index_->size() != records_.size() ||
-      index_->position_weight != params_.position_weight || index_->k != params_.k)
-    index_ = std::make_shared<const Index>(records_, params_.position_weight, params_.k);
+      index_->position_weight != params_.position_weight ||
+      index_->orientation_weight != params_.orientation_weight ||
+      index_->symmetries.size() != params_.symmetries.size() || index_->k != params_.k)
+    index_ = std::make_shared<const Index>(records_, orientations_, params_);
   return index_;
 }
 
 std::vector<std::pair<double, size_t>> CycleLibrary::nearest(const JointVector& q,
-                                                             const Eigen::Vector3d& x) const {
-  return nearest(*index(), q, x);
+                                                             const Eigen::Vector3d& x,
+                                                             const Eigen::Quaterniond& o) const {
+  return nearest(*index(), q, x, o);
+}
+
+double CycleLibrary::distance(size_t i, const JointVector& q, const Eigen::Vector3d& x,
+                              const Eigen::Quaterniond& o) const {
+  const CycleRecord& r = records_[i];
+  double d = (r.q - q).norm() + params_.position_weight * (r.position - x).norm();
+  if (params_.orientation_weight > 0) {
+    double angle = M_PI;
+    for (const Eigen::Quaterniond& g : params_.symmetries)
+      angle = std::min(angle, rotation_angle_between(orientations_[i] * g, o));
+    d += params_.orientation_weight * angle;
+  }
+  return d;
 }
 
 void CycleLibrary::successors(const Index& index, size_t i,
@@ -226,7 +297,8 @@ void CycleLibrary::successors(const Index& index, size_t i,
     return;
   }
   const CycleRecord& r = records_[i];
-  out = nearest(index, r.q_end, r.position + r.shift);
+  out = nearest(index, r.q_end, r.position + r.shift,
+                (rotations_[i] * orientations_[i]).normalized());
   uint64_t expected = Index::kUnknown;
   if (out.size() != n ||
       !block->compare_exchange_strong(expected, Index::kWriting, std::memory_order_acquire))
@@ -246,18 +318,18 @@ void CycleLibrary::successors(const Index& index, size_t i,
 
 std::vector<std::pair<double, size_t>> CycleLibrary::nearest(const Index& tree,
                                                              const JointVector& q,
-                                                             const Eigen::Vector3d& x) const {
+                                                             const Eigen::Vector3d& x,
+                                                             const Eigen::Quaterniond& o) const {
   const size_t k = std::min<size_t>(static_cast<size_t>(params_.k), records_.size());
-  const auto distance = [&](size_t i) {
-    const CycleRecord& r = records_[i];
-    return (r.q - q).norm() + params_.position_weight * (r.position - x).norm();
-  };
-  const Index::Point query = tree.point(q, x);
-  std::vector<size_t> first(k);
-  std::vector<double> first_l2(k);
-  tree.tree.knnSearch(query.data(), k, first.data(), first_l2.data());
+  const size_t per = tree.points_per_record;
+  const Index::Point query = tree.point(q, x, o);
+  // Enough points to hold k records, however many of a record's points come first.
+  const size_t first_points = std::min(k * per, tree.points.p.size());
+  std::vector<size_t> first(first_points);
+  std::vector<double> first_l2(first_points);
+  first.resize(tree.tree.knnSearch(query.data(), first_points, first.data(), first_l2.data()));
   double bound = 0;
-  for (size_t i : first) bound = std::max(bound, distance(i));
+  for (size_t p : first) bound = std::max(bound, distance(p / per, q, x, o));
   // A hair wider than D, for the rounding of the two distances.
   const double radius = bound * (1 + 1e-9) + 1e-12;
   std::vector<std::pair<size_t, double>> within;
@@ -265,7 +337,16 @@ std::vector<std::pair<double, size_t>> CycleLibrary::nearest(const Index& tree,
                          nanoflann::SearchParams(32, 0, false));
   std::vector<std::pair<double, size_t>> near;
   near.reserve(within.size());
-  for (const auto& [i, l2] : within) near.emplace_back(distance(i), i);
+  if (per == 1) {
+    for (const auto& [i, l2] : within) near.emplace_back(distance(i, q, x, o), i);
+  } else {
+    std::vector<size_t> records;
+    records.reserve(within.size());
+    for (const auto& [p, l2] : within) records.push_back(p / per);
+    std::sort(records.begin(), records.end());
+    records.erase(std::unique(records.begin(), records.end()), records.end());
+    for (size_t i : records) near.emplace_back(distance(i, q, x, o), i);
+  }
   const size_t keep = std::min(k, near.size());
   std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(keep), near.end());
   near.resize(keep);
@@ -273,12 +354,9 @@ std::vector<std::pair<double, size_t>> CycleLibrary::nearest(const Index& tree,
 }
 
 std::vector<std::pair<double, size_t>> CycleLibrary::nearest_brute_force(
-    const JointVector& q, const Eigen::Vector3d& x) const {
+    const JointVector& q, const Eigen::Vector3d& x, const Eigen::Quaterniond& o) const {
   std::vector<std::pair<double, size_t>> near(records_.size());
-  for (size_t i = 0; i < records_.size(); ++i) {
-    const CycleRecord& r = records_[i];
-    near[i] = {(r.q - q).norm() + params_.position_weight * (r.position - x).norm(), i};
-  }
+  for (size_t i = 0; i < records_.size(); ++i) near[i] = {distance(i, q, x, o), i};
   const size_t k = std::min<size_t>(static_cast<size_t>(params_.k), near.size());
   std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(k), near.end());
   near.resize(k);
@@ -327,7 +405,7 @@ std::optional<size_t> CycleLibrary::choose(const JointVector& q, const ObjectSta
   // goal may be the way to a grasp that turns it the right way.
   std::vector<double> best;
   std::vector<Node> level;
-  for (const auto& [distance, i] : nearest(*tree, q, s.position)) {
+  for (const auto& [distance, i] : nearest(*tree, q, s.position, s.orientation)) {
     if (distance > p.max_distance && !level.empty()) break;
     level.push_back(extend(roots.size(), i, distance, 0, s.orientation, s.position));
     roots.push_back(i);
@@ -372,6 +450,7 @@ void CycleRecorder::begin(const Simulation& sim, const GaitPoses& poses) {
   pending_ = CycleRecord{};
   pending_.q = sim.joint_angles();
   pending_.position = s.position;
+  pending_.orientation = rotation_vector(sim.task().library_orientation(s));
   pending_.poses = poses;
   start_orientation_ = s.orientation;
   active_ = true;

@@ -2,7 +2,10 @@
 // A library of executed gait cycles and what each did to the object (beyond the paper). A
 // sphere rolls the same whatever its orientation, so what a cycle does depends on the hand and
 // on where the ball sits in it, not on the goal: a cycle recorded in one episode predicts its
-// rotation from any state with a similar grasp. The policy picks, among the recorded cycles
+// rotation from any state with a similar grasp. What a cycle does to a box depends on how the
+// box lies in the hand too, so a record also keeps the object's start orientation and the
+// distance weighs it (orientation_weight), up to the object's symmetries (a box turned half
+// about a face axis is the same box to the hand). The policy picks, among the recorded cycles
 // whose start is nearest the current hand state, the one whose recorded rotation and shift
 // (followed by the best recorded cycle from where it ends) land the object nearest its goal:
 // a choice among real outcomes rather than an average of actions from different grasps, and
@@ -43,6 +46,9 @@ struct CycleRecord {
   /// The object left the hand during the cycle.
   bool dropped = false;
   GaitPoses poses;
+  /// Object orientation when the cycle began as a rotation vector, hand frame: log(theta_start)
+  /// (Task::library_orientation; zero for the ball, which rolls alike in any orientation).
+  Eigen::Vector3d orientation = Eigen::Vector3d::Zero();
 };
 
 /// Every number of two records equal (exact, as a saved record reads back).
@@ -54,8 +60,13 @@ struct CycleLibraryParams {
   /// Recorded cycles (nearest by start state) considered as the next cycle, and as each one
   /// after it in the search.
   int k = 32;
-  /// Start-state distance: ||dq|| (rad) + position_weight ||dx|| (m).
+  /// Start-state distance: ||dq|| (rad) + position_weight ||dx|| (m) + orientation_weight
+  /// times the angle (rad) between the start orientations, the least over `symmetries`.
   double position_weight = 100;
+  double orientation_weight = 0;
+  /// Rotations g of the object's own frame that leave it the same to the hand (the identity
+  /// first): a record that started at orientation o applies at o g as well.
+  std::vector<Eigen::Quaterniond> symmetries = {Eigen::Quaterniond::Identity()};
   /// Cost per unit of start-state distance: a record predicts less well the farther its start
   /// (measured: the rotation of the same poses differs by about 0.2 rad per unit).
   double distance_cost = 0.3;
@@ -135,13 +146,18 @@ class CycleLibrary {
   const std::vector<CycleRecord>& records() const { return records_; }
   const CycleLibraryParams& params() const { return params_; }
   void set_params(const CycleLibraryParams& p) { params_ = p; }
-  /// The k records nearest (by start state) to joints q and object position x, nearest first
-  /// (ties: the earlier record), with their distances; found with a k-d tree.
-  std::vector<std::pair<double, size_t>> nearest(const JointVector& q,
-                                                 const Eigen::Vector3d& x) const;
+  /// The k records nearest (by start state) to joints q, object position x and orientation o,
+  /// nearest first (ties: the earlier record), with their distances; found with a k-d tree.
+  std::vector<std::pair<double, size_t>> nearest(
+      const JointVector& q, const Eigen::Vector3d& x,
+      const Eigen::Quaterniond& o = Eigen::Quaterniond::Identity()) const;
   /// nearest() by a scan of every record: the same list (for tests and benchmarks).
-  std::vector<std::pair<double, size_t>> nearest_brute_force(const JointVector& q,
-                                                             const Eigen::Vector3d& x) const;
+  std::vector<std::pair<double, size_t>> nearest_brute_force(
+      const JointVector& q, const Eigen::Vector3d& x,
+      const Eigen::Quaterniond& o = Eigen::Quaterniond::Identity()) const;
+  /// The start-state distance of record i from (q, x, o).
+  double distance(size_t i, const JointVector& q, const Eigen::Vector3d& x,
+                  const Eigen::Quaterniond& o) const;
 
  private:
   struct Index;
@@ -149,7 +165,8 @@ class CycleLibrary {
   std::shared_ptr<const Index> index() const;
   /// nearest() through a given index.
   std::vector<std::pair<double, size_t>> nearest(const Index& index, const JointVector& q,
-                                                 const Eigen::Vector3d& x) const;
+                                                 const Eigen::Vector3d& x,
+                                                 const Eigen::Quaterniond& o) const;
   /// Sets `out` to the k records nearest to where record i ended (nearest() from there),
   /// computed once per index and kept in its arena.
   void successors(const Index& index, size_t i, std::vector<std::pair<double, size_t>>& out) const;
@@ -160,8 +177,10 @@ class CycleLibrary {
 
   CycleLibraryParams params_;
   std::vector<CycleRecord> records_;
-  /// Each record's rotation as a quaternion (derived from CycleRecord::rotation).
+  /// Each record's rotation and start orientation as quaternions (derived from
+  /// CycleRecord::rotation and orientation).
   std::vector<Eigen::Quaterniond> rotations_;
+  std::vector<Eigen::Quaterniond> orientations_;
   mutable std::mutex index_mutex_;
   mutable std::shared_ptr<const Index> index_;
 };

@@ -233,6 +233,47 @@ TEST(CycleLibrary, TreeNeighboursAreExactlyTheScans) {
   EXPECT_EQ(library.nearest(late.q, late.position).front().second, library.size() - 1);
 }
 
+// With an orientation weight the tree's neighbours are still the scan's, the distance taking the
+// nearest of each record's symmetric orientations.
+TEST(CycleLibrary, OrientedTreeNeighboursAreExactlyTheScans) {
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> u(-1, 1);
+  CycleLibraryParams p = one_step(16);
+  p.orientation_weight = 1.0;
+  p.symmetries = {Eigen::Quaterniond::Identity(), Eigen::Quaterniond(0, 1, 0, 0),
+                  Eigen::Quaterniond(0, 0, 1, 0), Eigen::Quaterniond(0, 0, 0, 1)};
+  CycleLibrary library(p);
+  const auto random_rotation = [&] {
+    return Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized();
+  };
+  for (int n = 0; n < 600; ++n) {
+    CycleRecord r;
+    for (int j = 0; j < kNumJoints; ++j) r.q[j] = 0.3 * u(rng);
+    r.position = Eigen::Vector3d(u(rng), u(rng), u(rng)) * 0.005;
+    const Eigen::AngleAxisd a(random_rotation());
+    r.orientation = a.angle() * a.axis();
+    library.add(r);
+  }
+  for (int n = 0; n < 50; ++n) {
+    JointVector q;
+    for (int j = 0; j < kNumJoints; ++j) q[j] = 0.3 * u(rng);
+    const Eigen::Vector3d x = Eigen::Vector3d(u(rng), u(rng), u(rng)) * 0.005;
+    const Eigen::Quaterniond o = random_rotation();
+    EXPECT_EQ(library.nearest(q, x, o), library.nearest_brute_force(q, x, o)) << n;
+  }
+  // A record is as near to its start turned half about a symmetry axis as to its start.
+  const CycleRecord& r = library.record(17);
+  const Eigen::Quaterniond start(
+      Eigen::AngleAxisd(r.orientation.norm(), r.orientation.normalized()));
+  const Eigen::Quaterniond turned = start * Eigen::Quaterniond(0, 0, 1, 0);
+  EXPECT_NEAR(library.distance(17, r.q, r.position, turned), 0, 1e-9);
+  EXPECT_EQ(library.nearest(r.q, r.position, turned).front().second, 17u);
+  // Without the symmetries, the half-turned box is pi from the record.
+  p.symmetries = {Eigen::Quaterniond::Identity()};
+  library.set_params(p);
+  EXPECT_NEAR(library.distance(17, r.q, r.position, turned), M_PI, 1e-6);
+}
+
 // Successors are found on first use and kept in the index's arena: a choice from a fresh copy
 // (every successor found by a search), the same choices again (every one read back), and two
 // threads choosing at once from another fresh copy (racing to fill the arena, under TSan in

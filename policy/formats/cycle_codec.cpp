@@ -2,6 +2,7 @@
 
 #include <zlib.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -14,11 +15,15 @@ namespace {
 
 constexpr char kMagic[] = "fgcycles";
 constexpr size_t kMagicBytes = 8;
-constexpr uint32_t kVersion = 1;
+// Version 2 adds each record's start orientation; a library whose records all start at the
+// identity (the ball's) is written as version 1, byte for byte as before.
+constexpr uint32_t kVersion = 1, kOrientedVersion = 2;
 constexpr size_t kHeaderBytes = kMagicBytes + 4 + 4 + 4 + 8;
 constexpr int kPoseNumbers = 3 * kNumJoints;
-// Per record, q aside: flags, pose index, q_end, position, rotation, shift.
+// Per record, q aside: flags, pose index, q_end, position, rotation, shift (and in version 2
+// the start orientation).
 constexpr int kRecordColumns = 2 + kNumJoints + 3 * 3;
+constexpr int kOrientedRecordColumns = kRecordColumns + 3;
 constexpr uint32_t kDropped = 1, kStartsWhereTheLastEnded = 2;
 // Deflate cannot expand more than about 1032 : 1, so a header promising more than this per
 // compressed byte is corrupt and refused before the payload is allocated.
@@ -89,6 +94,9 @@ std::string encode_cycle_records(const std::vector<CycleRecord>& records) {
   const auto chained = [&records](size_t n) {
     return n > 0 && records[n].q == records[n - 1].q_end;
   };
+  const bool oriented = std::any_of(records.begin(), records.end(), [](const CycleRecord& r) {
+    return r.orientation != Eigen::Vector3d::Zero();
+  });
 
   std::vector<int32_t> numbers;
   for (int c = 0; c < kPoseNumbers; ++c)
@@ -104,6 +112,9 @@ std::string encode_cycle_records(const std::vector<CycleRecord>& records) {
        {&CycleRecord::position, &CycleRecord::rotation, &CycleRecord::shift})
     for (int i = 0; i < 3; ++i)
       for (const CycleRecord& r : records) numbers.push_back(to_grid((r.*v)[i]));
+  if (oriented)
+    for (int i = 0; i < 3; ++i)
+      for (const CycleRecord& r : records) numbers.push_back(to_grid(r.orientation[i]));
   for (int j = 0; j < kNumJoints; ++j)
     for (size_t n = 0; n < records.size(); ++n)
       if (!chained(n)) numbers.push_back(to_grid(records[n].q[j]));
@@ -124,7 +135,7 @@ std::string encode_cycle_records(const std::vector<CycleRecord>& records) {
   packed.resize(packed_size);
 
   std::string out(kMagic, kMagicBytes);
-  put_le(out, kVersion, 4);
+  put_le(out, oriented ? kOrientedVersion : kVersion, 4);
   put_le(out, records.size(), 4);
   put_le(out, pose_sets.size(), 4);
   put_le(out, payload.size(), 8);
@@ -136,9 +147,11 @@ std::vector<CycleRecord> decode_cycle_records(const std::string& bytes, const st
   if (bytes.size() < kHeaderBytes || bytes.compare(0, kMagicBytes, kMagic) != 0)
     fail("expected a cycles file (one that starts \"fgcycles\")");
   const uint64_t version = get_le(bytes, kMagicBytes, 4);
-  if (version != kVersion)
-    fail("expected cycles file version " + std::to_string(kVersion) + ", got " +
-         std::to_string(version));
+  if (version != kVersion && version != kOrientedVersion)
+    fail("expected cycles file version " + std::to_string(kVersion) + " or " +
+         std::to_string(kOrientedVersion) + ", got " + std::to_string(version));
+  const bool oriented = version == kOrientedVersion;
+  const uint64_t record_columns = oriented ? kOrientedRecordColumns : kRecordColumns;
   const uint64_t records = get_le(bytes, kMagicBytes + 4, 4);
   const uint64_t pose_sets = get_le(bytes, kMagicBytes + 8, 4);
   const uint64_t payload_bytes = get_le(bytes, kMagicBytes + 12, 8);
@@ -147,7 +160,7 @@ std::vector<CycleRecord> decode_cycle_records(const std::string& bytes, const st
     fail(std::to_string(pose_sets) + " pose sets for " + std::to_string(records) +
          " records: expected between 1 and the number of records");
   // Every record has its columns; those that do not start where the one before ended add q.
-  const uint64_t least = 4 * (kPoseNumbers * pose_sets + kRecordColumns * records);
+  const uint64_t least = 4 * (kPoseNumbers * pose_sets + record_columns * records);
   const uint64_t per_start = 4 * kNumJoints;
   if (payload_bytes < least || payload_bytes > least + per_start * records ||
       (payload_bytes - least) % per_start != 0 ||
@@ -212,6 +225,10 @@ std::vector<CycleRecord> decode_cycle_records(const std::string& bytes, const st
         (read[n].*v)[i] =
             in.next_in(v == &CycleRecord::rotation ? kMaxRotation : kMaxMetres,
                        record_field(n, name, i), v == &CycleRecord::rotation ? "rad" : "m");
+  if (oriented)
+    for (int i = 0; i < 3; ++i)
+      for (size_t n = 0; n < records; ++n)
+        read[n].orientation[i] = in.next_in(kMaxRotation, record_field(n, "orientation", i), "rad");
   size_t starts = 0;
   for (size_t n = 0; n < records; ++n) starts += chained[n] ? 0 : 1;
   if (in.remaining() != starts * kNumJoints)
@@ -222,7 +239,7 @@ std::vector<CycleRecord> decode_cycle_records(const std::string& bytes, const st
       if (!chained[n]) read[n].q[j] = in.next_in(kMaxAngle, record_field(n, "q", j), "rad");
   for (size_t n = 0; n < records; ++n) {
     if (chained[n]) read[n].q = read[n - 1].q_end;
-    if (read[n].rotation.norm() > M_PI + 1e-5)
+    if (read[n].rotation.norm() > M_PI + 1e-5 || read[n].orientation.norm() > M_PI + 1e-5)
       fail("record " + std::to_string(n) + ": expected a rotation vector no longer than pi");
   }
   return read;

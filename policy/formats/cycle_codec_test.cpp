@@ -54,6 +54,32 @@ TEST(CycleCodec, RecordsReadBackExactly) {
   EXPECT_EQ(records[0].q[0], std::round(records[0].q[0] * kCycleGrid) / kCycleGrid);
 }
 
+// Records that keep a start orientation (the box's) are written as version 2 and read back
+// exactly; records that all start at the identity (the ball's) stay version 1.
+TEST(CycleCodec, StartOrientationsMakeVersionTwo) {
+  const std::vector<CycleRecord> plain = some_records(12, 6);
+  EXPECT_EQ(encode_cycle_records(plain)[8], 1);
+  CycleLibrary library;
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (CycleRecord r : plain) {
+    r.orientation = Eigen::Vector3d(u(rng), u(rng), u(rng));
+    library.add(r);
+  }
+  const std::string bytes = encode_cycle_records(library.records());
+  EXPECT_EQ(bytes[8], 2);
+  const std::vector<CycleRecord> back = decode_cycle_records(bytes, "p");
+  ASSERT_EQ(back.size(), plain.size());
+  for (size_t i = 0; i < back.size(); ++i) {
+    EXPECT_TRUE(back[i] == library.records()[i]) << "record " << i;
+    EXPECT_NE(back[i].orientation, Eigen::Vector3d::Zero());
+  }
+  // The same payload called version 1 is three columns a record too long.
+  std::string as_one = bytes;
+  as_one[8] = 1;
+  EXPECT_NE(error_of(as_one).find("does not fit"), std::string::npos);
+}
+
 TEST(CycleCodec, AnEmptyLibraryReadsBackEmpty) {
   EXPECT_TRUE(decode_cycle_records(encode_cycle_records({}), "p").empty());
 }
@@ -75,8 +101,9 @@ TEST(CycleCodec, ABadHeaderIsNamed) {
   EXPECT_NE(error_of("").find("p.cycles: expected a cycles file"), std::string::npos);
   EXPECT_NE(error_of("{\"format\": 1}").find("expected a cycles file"), std::string::npos);
   std::string version = good;
-  version[8] = 2;
-  EXPECT_NE(error_of(version).find("expected cycles file version 1, got 2"), std::string::npos);
+  version[8] = 3;
+  EXPECT_NE(error_of(version).find("expected cycles file version 1 or 2, got 3"),
+            std::string::npos);
   std::string more_poses = good;
   more_poses[16] = 50;  // 50 pose sets for 10 records
   EXPECT_NE(error_of(more_poses).find("50 pose sets for 10 records"), std::string::npos);
