@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -450,6 +451,22 @@ TEST_F(CliTest, BallFallsFromTheFlatHand) {
       run({"run", "--assets", kAssets, "--task", "ball", "--pose", "flat_spread", "--json"}));
   EXPECT_EQ(j.at("dropped"), true);
   EXPECT_EQ(j.at("task"), "ball");
+}
+
+// --goal-face 2 asks for face 2 (+x) turned up: a quarter turn about -y; the box itself stays
+// flat in the cupped hand, face 1 up, under the start pose's fixed targets.
+TEST_F(CliTest, BoxGoalNamesAFace) {
+  const json j = run_json(
+      run({"run", "--assets", kAssets, "--task", "box", "--goal-face", "2", "--json"}));
+  const std::vector<double> q = j.at("goal").at("quat").get<std::vector<double>>();
+  ASSERT_EQ(q.size(), 4u);
+  EXPECT_NEAR(q[0], std::sqrt(0.5), 1e-9);
+  EXPECT_NEAR(q[2], -std::sqrt(0.5), 1e-9);
+  EXPECT_EQ(j.at("dropped"), false);
+  expect_one_line_error(run({"run", "--task", "box", "--goal-face", "0"}),
+                        {"--goal-face", "expected 1 to 6"});
+  expect_one_line_error(run({"run", "--task", "ball", "--goal-face", "1"}),
+                        {"--goal-face", "numbered faces"});
 }
 
 TEST_F(CliTest, BallStaysInTheCuppedHand) {
