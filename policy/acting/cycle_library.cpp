@@ -131,8 +131,13 @@ struct CycleLibrary::Index {
       return false;
     }
   };
-  using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Points>,
-                                                   Points, kDim, size_t>;
+  // A tree over the first `Dim` coordinates of the points: all of them with an orientation
+  // weight, the joints and position only without (the ball's: 11 dimensions search faster).
+  template <int Dim>
+  using TreeOf = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Points>,
+                                                     Points, Dim, size_t>;
+  using OrientedTree = TreeOf<kDim>;
+  using Tree = TreeOf<kOrientation>;
 
   // The states of a record's block in the successor arena (its first word).
   static constexpr uint64_t kUnknown = 0;
@@ -150,7 +155,8 @@ struct CycleLibrary::Index {
         successor_stride(1 + successor_count + (successor_count + 1) / 2),
         // Zeroed (kUnknown everywhere) and so resident from the start.
         successor_arena(new std::atomic<uint64_t>[records.size() * successor_stride]()),
-        tree(kDim, points, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {
+        tree(kOrientation, points, nanoflann::KDTreeSingleIndexAdaptorParams(16)),
+        oriented_tree(kDim, points, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {
     if (records.size() > std::numeric_limits<uint32_t>::max())
       throw std::length_error("cycle library: more than 2^32 records");
     mean.setZero();
@@ -179,7 +185,24 @@ struct CycleLibrary::Index {
         }
       }
     }
-    tree.buildIndex();
+    if (points_per_record == 1)
+      tree.buildIndex();
+    else
+      oriented_tree.buildIndex();
+  }
+  /// The `count` points nearest `query` (their numbers), nearest first.
+  size_t knn(const Point& query, size_t count, size_t* found, double* l2) const {
+    return points_per_record == 1 ? tree.knnSearch(query.data(), count, found, l2)
+                                  : oriented_tree.knnSearch(query.data(), count, found, l2);
+  }
+  /// Every point within `radius` of `query`.
+  void within(const Point& query, double radius,
+              std::vector<std::pair<size_t, double>>& out) const {
+    const nanoflann::SearchParams params(32, 0, false);
+    if (points_per_record == 1)
+      tree.radiusSearch(query.data(), radius * radius, out, params);
+    else
+      oriented_tree.radiusSearch(query.data(), radius * radius, out, params);
   }
   Index(const Index&) = delete;
   Index& operator=(const Index&) = delete;
@@ -214,7 +237,9 @@ struct CycleLibrary::Index {
   JointVector mean;
   Eigen::Matrix<double, kJointDirections, kNumJoints> directions;
   Points points;
+  // The one of the two trees that is built (the other stays empty).
   Tree tree;
+  OrientedTree oriented_tree;
 };
 
 CycleLibrary::CycleLibrary(const CycleLibrary& other)
@@ -327,14 +352,13 @@ std::vector<std::pair<double, size_t>> CycleLibrary::nearest(const Index& tree,
   const size_t first_points = std::min(k * per, tree.points.p.size());
   std::vector<size_t> first(first_points);
   std::vector<double> first_l2(first_points);
-  first.resize(tree.tree.knnSearch(query.data(), first_points, first.data(), first_l2.data()));
+  first.resize(tree.knn(query, first_points, first.data(), first_l2.data()));
   double bound = 0;
   for (size_t p : first) bound = std::max(bound, distance(p / per, q, x, o));
   // A hair wider than D, for the rounding of the two distances.
   const double radius = bound * (1 + 1e-9) + 1e-12;
   std::vector<std::pair<size_t, double>> within;
-  tree.tree.radiusSearch(query.data(), radius * radius, within,
-                         nanoflann::SearchParams(32, 0, false));
+  tree.within(query, radius, within);
   std::vector<std::pair<double, size_t>> near;
   near.reserve(within.size());
   if (per == 1) {
