@@ -147,8 +147,8 @@ class Task {
   virtual ContactResistance contact_resistance() const { return {}; }
   /// How many faces a goal can name (`--goal-face`, a goals file's "face"); 0: none.
   virtual int face_count() const { return 0; }
-  /// The goal that shows `face` (1..face_count()) to the viewer; throws std::invalid_argument
-  /// naming the task when it has no such face.
+  /// The goal that shows `face` (1..face_count()) to the viewer, not yet checked against the
+  /// goal range; throws std::invalid_argument naming the task when it has no such face.
   virtual Goal face_goal(int face) const;
   /// JSON pointers (RFC 6901) of the task file's fields that say what is asked of a policy, not
   /// what it was trained on: the goal range, the default goal, the hold tolerance. A policy's

@@ -80,7 +80,6 @@ Goal BoxTask::face_goal(int face) const {
     g.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, axis));
   }
   g.offset.setZero();
-  check_goal(g);
   return g;
 }
 

@@ -27,7 +27,8 @@ class BoxTask : public FreeBodyTask {
   std::unique_ptr<ObjectBody> build_object(const ObjectBuildContext& c) const override;
   int face_count() const override { return 6; }
   /// The goal that turns `face` (1..6) toward the viewer (goal.view_direction) by the shortest
-  /// rotation from the start, at the start position; throws std::invalid_argument otherwise.
+  /// rotation from the start, at the start position (callers check it against the goal range,
+  /// as any goal); throws std::invalid_argument for another face.
   Goal face_goal(int face) const override;
   /// Edge lengths along the box's own x, y, z (m; object.size).
   const Eigen::Vector3d& size() const { return size_; }
