@@ -11,9 +11,6 @@ class BallTask : public FreeBodyTask {
   /// Reads the ball's fields; throws AssetError naming `object.shape` unless the object is a
   /// free sphere, or naming the field that is out of range.
   explicit BallTask(TaskConfig config);
-  /// Rotation theta thetabar^-1 from the goal to the ball in the hand frame, and the offset from
-  /// the goal times position_scale.
-  ObjectFeatures policy_features(const ObjectState& s, const Goal& g) const override;
   /// A free sphere at its start position.
   std::unique_ptr<ObjectBody> build_object(const ObjectBuildContext& c) const override;
 };

@@ -43,7 +43,6 @@ BoxTask::BoxTask(TaskConfig config) : FreeBodyTask(std::move(config), "free_box"
   const JsonReader root(c.document, c.source_file);
   const JsonReader object = root.at("object");
   size_ = object.at("size").vector3_in(0.005, 0.3);
-  if (!(size_.minCoeff() > 0)) object.at("size").fail("expected three edge lengths > 0 m");
   const double half_diagonal = 0.5 * size_.norm();
   if (std::abs(c.object_radius - half_diagonal) > kRadiusSlack) {
     std::ostringstream os;
@@ -57,28 +56,14 @@ BoxTask::BoxTask(TaskConfig config) : FreeBodyTask(std::move(config), "free_box"
   view_direction_ = v.normalized();
 }
 
-// Where the box lies in the hand matters (a cycle that tips it over one edge slides it along
-// another), so the k-NN is given what the ball's is: the hand-frame rotation still to do and the
-// offset. What else an orientation-dependent object needs is the library's (issue 27).
-ObjectFeatures BoxTask::policy_features(const ObjectState& s, const Goal& g) const {
-  ObjectFeatures f;
-  f.rotation = (s.orientation * g.rotation.conjugate()).normalized();
-  f.position = settings().position_scale * (s.position - g.offset);
-  return f;
-}
-
 Goal BoxTask::face_goal(int face) const {
   const Eigen::Vector3d normal = box_face_normal(face);
   Goal g;
   g.rotation = Eigen::Quaterniond::FromTwoVectors(normal, view_direction_);
-  // FromTwoVectors picks an arbitrary axis for opposite vectors; the half-turn about the box's
-  // x (or y, for a normal along x) keeps the goal the same on every platform.
-  if (normal.dot(view_direction_) < -1 + 1e-12) {
-    const Eigen::Vector3d axis = normal.cross(Eigen::Vector3d::UnitX()).norm() > 0.5
-                                     ? normal.cross(Eigen::Vector3d::UnitX()).normalized()
-                                     : normal.cross(Eigen::Vector3d::UnitY()).normalized();
-    g.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, axis));
-  }
+  // FromTwoVectors picks its own axis for opposite vectors; a half-turn about the normal's
+  // unitOrthogonal keeps the goal the same on every platform.
+  if (normal.dot(view_direction_) < -1 + 1e-12)
+    g.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, normal.unitOrthogonal()));
   g.offset.setZero();
   return g;
 }

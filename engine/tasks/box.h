@@ -20,9 +20,6 @@ class BoxTask : public FreeBodyTask {
   /// `object.shape` unless the object is a free box, or naming the field that is out of range
   /// (object.radius unless it is half the box's diagonal).
   explicit BoxTask(TaskConfig config);
-  /// Rotation theta thetabar^-1 from the goal to the box in the hand frame, and the offset from
-  /// the goal times position_scale.
-  ObjectFeatures policy_features(const ObjectState& s, const Goal& g) const override;
   /// A free box at its start position, in the hand frame's orientation.
   std::unique_ptr<ObjectBody> build_object(const ObjectBuildContext& c) const override;
   int face_count() const override { return 6; }

@@ -177,4 +177,17 @@ Goal FreeBodyTask::default_goal() const {
   return g;
 }
 
+// For the ball (a sphere is symmetric) what a cycle must still do is the rotation from the goal to
+// the ball in the hand frame, theta thetabar^-1. The paper's thetabar^-1 theta is that rotation
+// seen from the goal's body frame: its axis turns with the goal, so two states that need the same
+// roll look up to 180 degrees apart to the k-NN once the ball has left its start orientation. Both
+// have the same angle, the goal error. The box is given the same; what it adds, how it lies in the
+// hand, the cycle library keys (Task::library_orientation).
+ObjectFeatures FreeBodyTask::policy_features(const ObjectState& s, const Goal& g) const {
+  ObjectFeatures f;
+  f.rotation = (s.orientation * g.rotation.conjugate()).normalized();
+  f.position = settings_.position_scale * (s.position - g.offset);
+  return f;
+}
+
 }  // namespace fg

@@ -42,6 +42,9 @@ class FreeBodyTask : public Task {
   Goal sample_goal(std::mt19937_64& rng) const override;
   void check_goal(const Goal& g) const override;
   Goal default_goal() const override;
+  /// Rotation theta thetabar^-1 from the goal to the object in the hand frame, and the offset
+  /// from the goal times position_scale.
+  ObjectFeatures policy_features(const ObjectState& s, const Goal& g) const override;
   /// The goal range, the palm plane, the default goal and the controller's goal tolerances.
   std::vector<std::string> asked_fields() const override;
   GoalKind goal_kind() const override { return GoalKind::kPose; }
