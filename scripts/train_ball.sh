@@ -2,7 +2,7 @@
 # The shipped ball policy's recipe (README, "Shipped policies"): the k-NN base, then the cycle
 # library grown on it for the whole sphere at the task's tolerance. Deterministic for its seed and
 # resumable: run the script again after a stop and it continues from the last finished step's
-# output and the running step's checkpoint. About 15 min on 2 cores.
+# output and the running step's checkpoint. About 15-20 min on 2 cores.
 #
 #   scripts/train_ball.sh [WORK_DIR] [THREADS]  # then: cp WORK_DIR/ball.json WORK_DIR/ball.cycles assets/policies/
 #
@@ -34,7 +34,7 @@ if [ ! -f "$work/ball_knn.json" ]; then
 fi
 
 # The library on the base (the task's "library" section): the base's stored actions on 300 goals,
-# the planner on 40, 12 rounds of the library on 300 goals each, then 6 rounds of sequences.
+# the planner on 40, 12 rounds of the library on 300 goals each, then 18 rounds of sequences.
 if [ ! -f "$work/ball.done" ]; then
   # shellcheck disable=SC2086
   "$fingergait" train --task ball --library "$work/ball_knn.json" --out "$work/ball.json" \
