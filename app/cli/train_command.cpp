@@ -170,6 +170,8 @@ nlohmann::json library_run_settings(const TrainOptions& o, const PolicyFile& bas
       {"goals_per_round", p.goals_per_round},
       {"sequential_rounds", p.sequential_rounds},
       {"goals_per_sequence", p.goals_per_sequence},
+      {"tight_rounds", p.tight_rounds},
+      {"tight_hold", p.tight_hold},
       {"training_fallback_margin", p.fallback_margin},
       {"training_max_distance", p.max_distance},
       {"scoring",

@@ -110,6 +110,12 @@ struct LibraryTrainingParams {
   /// learns to start from a hand holding the ball at an earlier goal.
   int sequential_rounds = 0;
   int goals_per_sequence = 10;
+  /// Then rounds of sequences as those, with the hand holding only within tight_hold (rad, the
+  /// controller's rotation or angle tolerance replaced): it goes on gaiting where the task's
+  /// hold stops it, so the library records cycles from states close to the goal, where a
+  /// tighter hold than the one trained for needs them.
+  int tight_rounds = 0;
+  double tight_hold = 0.05;
   /// The rounds' fallback_margin and max_distance (CycleLibraryParams), in place of the
   /// scoring ones: with a margin of 0 a round explores, running the k-NN's untried action where
   /// no record is predicted to help, and its cycle becomes a record.

@@ -5,9 +5,32 @@
 #include <chrono>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 namespace fg {
+
+namespace {
+
+// A copy of `assets` whose task holds only within `tolerance` (rad): its controller's rotation
+// tolerance (an angle task's tolerance) replaced, everything else the same.
+std::shared_ptr<const Assets> with_hold(const Assets& assets, double tolerance) {
+  TaskConfig config = assets.task->config();
+  const char* field =
+      assets.task->goal_kind() == GoalKind::kPose ? "goal_tolerance_rotation" : "goal_tolerance";
+  config.document["controller"][field] = tolerance;
+  auto copy = std::make_shared<Assets>();
+  copy->directory = assets.directory;
+  copy->hand = assets.hand;
+  copy->world = assets.world;
+  copy->poses = assets.poses;
+  for (const TaskEntry& entry : registered_tasks())
+    if (config.name == entry.name) copy->task = entry.make(config);
+  if (!copy->task) throw std::invalid_argument("unknown task " + config.name);
+  return copy;
+}
+
+}  // namespace
 
 LibraryTrainer::LibraryTrainer(const Assets& assets, const TaskSections& sections,
                                const PolicyFile& base, LibraryTrainingParams params,
@@ -18,7 +41,9 @@ LibraryTrainer::LibraryTrainer(const Assets& assets, const TaskSections& section
       params_(params),
       refine_(refine),
       threads_(threads),
-      seed_(seed) {}
+      seed_(seed) {
+  if (params_.tight_rounds > 0) tight_assets_ = with_hold(assets_, params_.tight_hold);
+}
 
 LibraryTrainer::LibraryTrainer(const Assets& assets, const PolicyFile& base,
                                LibraryTrainingParams params, RefineParams refine, int threads,
@@ -30,7 +55,10 @@ std::string LibraryTrainer::stage_name(int stage) const {
   if (stage == 0) return "base";
   if (stage == 1) return "planner";
   if (stage < 2 + params_.rounds) return "round " + std::to_string(stage - 1);
-  return "sequential round " + std::to_string(stage - 1 - params_.rounds);
+  const int sequential = stage - 1 - params_.rounds;
+  if (sequential <= params_.sequential_rounds)
+    return "sequential round " + std::to_string(sequential);
+  return "tight round " + std::to_string(sequential - params_.sequential_rounds);
 }
 
 PolicyFile LibraryTrainer::start(const CycleLibraryParams& library) const {
@@ -63,10 +91,11 @@ LibraryStage LibraryTrainer::run_stage(int stage, PolicyFile& policy) const {
   const PolicyFile& runner = stage <= 1 ? base_ : policy;
   const RefineParams refine = stage == 1 ? refine_ : RefineParams{};
   const bool sequential = stage >= 2 + params_.rounds;
+  const bool tight = stage >= 2 + params_.rounds + params_.sequential_rounds;
   std::vector<std::vector<CycleRecord>> recorded;
   const std::vector<GoalResult> results =
       sequential
-          ? run_sequences(goals, runner, eval, recorded)
+          ? run_sequences(tight ? *tight_assets_ : assets_, goals, runner, eval, recorded)
           : evaluate_goals(assets_, sections_, runner, goals, eval, threads_, refine, &recorded);
   LibraryStage s;
   s.name = stage_name(stage);
@@ -83,8 +112,8 @@ LibraryStage LibraryTrainer::run_stage(int stage, PolicyFile& policy) const {
 }
 
 std::vector<GoalResult> LibraryTrainer::run_sequences(
-    const std::vector<Goal>& goals, const PolicyFile& policy, const EvalParams& eval,
-    std::vector<std::vector<CycleRecord>>& recorded) const {
+    const Assets& assets, const std::vector<Goal>& goals, const PolicyFile& policy,
+    const EvalParams& eval, std::vector<std::vector<CycleRecord>>& recorded) const {
   EvalParams p = eval;
   p.continue_after_failure = true;
   const size_t per = static_cast<size_t>(params_.goals_per_sequence);
@@ -100,7 +129,7 @@ std::vector<GoalResult> LibraryTrainer::run_sequences(
       const auto last =
           goals.begin() + static_cast<std::ptrdiff_t>(std::min(goals.size(), (i + 1) * per));
       const std::vector<Goal> sequence(first, last);
-      done[i] = evaluate_sequential(assets_, sections_, policy, sequence, p, 1, {}, &cycles[i]);
+      done[i] = evaluate_sequential(assets, sections_, policy, sequence, p, 1, {}, &cycles[i]);
     }
   };
   std::vector<std::thread> pool;

@@ -11,6 +11,7 @@
 // deterministic and resumes after its last finished stage.
 
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "engine/assets.h"
@@ -45,9 +46,11 @@ class LibraryTrainer {
   /// As above, reading the task file's sections first (callers with only the assets).
   LibraryTrainer(const Assets& assets, const PolicyFile& base, LibraryTrainingParams params,
                  RefineParams refine, int threads, uint64_t seed);
-  /// Number of stages: base, planner, the rounds, then the sequential rounds.
-  int stages() const { return 2 + params_.rounds + params_.sequential_rounds; }
-  /// "base", "planner", "round N", "sequential round N".
+  /// Number of stages: base, planner, the rounds, the sequential rounds, then the tight ones.
+  int stages() const {
+    return 2 + params_.rounds + params_.sequential_rounds + params_.tight_rounds;
+  }
+  /// "base", "planner", "round N", "sequential round N", "tight round N".
   std::string stage_name(int stage) const;
   /// The policy a run starts from: the base with an empty library scored by `library`.
   PolicyFile start(const CycleLibraryParams& library) const;
@@ -55,13 +58,16 @@ class LibraryTrainer {
   LibraryStage run_stage(int stage, PolicyFile& policy) const;
 
  private:
-  /// The stage's goals in sequences of goals_per_sequence, the sequences in parallel; each
-  /// goal's cycles go to `recorded`, in goal order.
-  std::vector<GoalResult> run_sequences(const std::vector<Goal>& goals, const PolicyFile& policy,
-                                        const EvalParams& eval,
+  /// The stage's goals in sequences of goals_per_sequence on `assets` (the trainer's, or the
+  /// tight rounds' copy), the sequences in parallel; each goal's cycles go to `recorded`, in
+  /// goal order.
+  std::vector<GoalResult> run_sequences(const Assets& assets, const std::vector<Goal>& goals,
+                                        const PolicyFile& policy, const EvalParams& eval,
                                         std::vector<std::vector<CycleRecord>>& recorded) const;
 
   const Assets& assets_;
+  /// The assets with the task's hold at tight_hold, for the tight rounds (null without any).
+  std::shared_ptr<const Assets> tight_assets_;
   TaskSections sections_;
   const PolicyFile& base_;
   LibraryTrainingParams params_;

@@ -18,6 +18,8 @@ LibraryTrainingParams tiny_run() {
   p.goals_per_round = 2;
   p.sequential_rounds = 1;
   p.goals_per_sequence = 2;
+  p.tight_rounds = 1;
+  p.tight_hold = 0.02;
   return p;
 }
 
@@ -43,9 +45,10 @@ TEST(LibraryTraining, StagesAddTheirCyclesTheSameForAnyThreadCount) {
   std::vector<CycleRecord> records[2];
   for (int threads : {1, 2}) {
     const LibraryTrainer trainer(assets, base, tiny_run(), tiny_planner(), threads, 3);
-    ASSERT_EQ(trainer.stages(), 4);
+    ASSERT_EQ(trainer.stages(), 5);
     EXPECT_EQ(trainer.stage_name(2), "round 1");
     EXPECT_EQ(trainer.stage_name(3), "sequential round 1");
+    EXPECT_EQ(trainer.stage_name(4), "tight round 1");
     PolicyFile policy = trainer.start(CycleLibraryParams{});
     size_t before_round = 0;
     for (int stage = 0; stage < trainer.stages(); ++stage) {
