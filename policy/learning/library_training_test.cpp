@@ -73,6 +73,32 @@ TEST(LibraryTraining, StagesAddTheirCyclesTheSameForAnyThreadCount) {
     EXPECT_TRUE(records[0][i] == records[1][i]) << "record " << i;
 }
 
+// A tight round runs with the hand holding within tight_hold, not the task's tolerance: held at
+// any rotation (pi), the same goals take fewer cycles than at the task's 0.09 rad, where the
+// hand must also turn the ball (both rounds are stage 2, so their goals are the same).
+TEST(LibraryTraining, ATightRoundHoldsWithinItsOwnTolerance) {
+  const Assets assets = load_assets(FG_ASSETS_DIR, "ball");
+  const PolicyFile base = base_policy(assets);
+  LibraryTrainingParams p;
+  p.base_goals = 0;
+  p.planner_goals = 0;
+  p.rounds = 0;
+  p.goals_per_round = 2;
+  p.goals_per_sequence = 2;
+  int records[2];
+  for (int tight : {0, 1}) {
+    p.sequential_rounds = 1 - tight;
+    p.tight_rounds = tight;
+    p.tight_hold = M_PI;
+    const LibraryTrainer trainer(assets, base, p, tiny_planner(), 1, 3);
+    PolicyFile policy = trainer.start(CycleLibraryParams{});
+    const LibraryStage s = trainer.run_stage(2, policy);
+    EXPECT_EQ(s.name, tight ? "tight round 1" : "sequential round 1");
+    records[tight] = s.records;
+  }
+  EXPECT_LT(records[1], records[0]);
+}
+
 // Within one episode (here without a hold at the goal: 2.8 rad is far more than 2 s of cycles
 // turn the ball), a cycle starts where the one before it ended.
 TEST(LibraryTraining, AnEpisodesRecordsChainEndToStart) {
