@@ -79,12 +79,10 @@ TEST(LibraryTraining, StagesAddTheirCyclesTheSameForAnyThreadCount) {
 TEST(LibraryTraining, ATightRoundHoldsWithinItsOwnTolerance) {
   const Assets assets = load_assets(FG_ASSETS_DIR, "ball");
   const PolicyFile base = base_policy(assets);
-  LibraryTrainingParams p;
+  LibraryTrainingParams p = tiny_run();
   p.base_goals = 0;
   p.planner_goals = 0;
   p.rounds = 0;
-  p.goals_per_round = 2;
-  p.goals_per_sequence = 2;
   int records[2];
   for (int tight : {0, 1}) {
     p.sequential_rounds = 1 - tight;
