@@ -34,7 +34,8 @@ if [ ! -f "$work/ball_knn.json" ]; then
 fi
 
 # The library on the base (the task's "library" section): the base's stored actions on 300 goals,
-# the planner on 40, 12 rounds of the library on 300 goals each, then 18 rounds of sequences.
+# the planner on 40, 12 rounds of the library on 300 goals each, 18 rounds of sequences, then 6
+# rounds of sequences holding within 0.05 rad (library.tight_rounds, tight_hold).
 if [ ! -f "$work/ball.done" ]; then
   # shellcheck disable=SC2086
   "$fingergait" train --task ball --library "$work/ball_knn.json" --out "$work/ball.json" \

@@ -106,6 +106,7 @@ std::string tiny_library_assets(const fs::path& dir) {
   l["goals_per_round"] = 2;
   l["sequential_rounds"] = 1;
   l["goals_per_sequence"] = 2;
+  l["tight_rounds"] = 1;
   std::ofstream(task) << doc.dump(2) << "\n";
   return copy.string();
 }
@@ -123,7 +124,8 @@ TEST_F(TrainCli, KilledAndResumedLibraryRunEqualsAnUninterruptedOne) {
   const std::string assets = tiny_library_assets(dir);
   const std::string a = (dir / "a.json").string(), b = (dir / "b.json").string();
   ASSERT_EQ(wait_exit(spawn(library_args(assets, a))), 0);
-  EXPECT_EQ(curve_rows(a + ".library.csv"), 4);  // base, planner, round, sequential round
+  // base, planner, round, sequential round, tight round
+  EXPECT_EQ(curve_rows(a + ".library.csv"), 5);
 
   const pid_t pid = spawn(library_args(assets, b));
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
