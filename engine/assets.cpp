@@ -21,14 +21,25 @@ std::string registered_task_names() {
   return out;
 }
 
-Assets load_assets(const std::string& directory, const std::string& task) {
-  const TaskEntry* entry = nullptr;
+namespace {
+
+const TaskEntry& task_entry(const std::string& task) {
   for (const TaskEntry& t : registered_tasks()) {
-    if (task == t.name) entry = &t;
+    if (task == t.name) return t;
   }
-  if (!entry)
-    throw std::invalid_argument("unknown task \"" + task + "\" (known: " + registered_task_names() +
-                                ")");
+  throw std::invalid_argument("unknown task \"" + task + "\" (known: " + registered_task_names() +
+                              ")");
+}
+
+}  // namespace
+
+std::unique_ptr<Task> make_task(TaskConfig config) {
+  const TaskEntry& entry = task_entry(config.name);
+  return entry.make(std::move(config));
+}
+
+Assets load_assets(const std::string& directory, const std::string& task) {
+  const TaskEntry& entry = task_entry(task);
   namespace fs = std::filesystem;
   if (!fs::is_directory(directory)) throw AssetError(directory, "", "assets folder does not exist");
   const fs::path dir(directory);
@@ -40,7 +51,7 @@ Assets load_assets(const std::string& directory, const std::string& task) {
   const std::string task_file = (dir / "tasks" / (task + ".json")).string();
   TaskConfig config = load_task_config(task_file);
   if (config.name != task) throw AssetError(task_file, "task", "expected \"" + task + "\"");
-  a.task = entry->make(std::move(config));
+  a.task = entry.make(std::move(config));
   // The start pose must exist; report it against the task file that names it.
   try {
     a.start_pose();

@@ -32,6 +32,10 @@ std::string default_task_name();
 /// Comma-separated names of the registered tasks.
 std::string registered_task_names();
 
+/// The registered task named by `config` made from it; throws std::invalid_argument naming the
+/// known tasks for another name.
+std::unique_ptr<Task> make_task(TaskConfig config);
+
 /// Hand, world, poses and one task, read from an assets folder.
 struct Assets {
   std::string directory;

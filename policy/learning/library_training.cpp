@@ -5,7 +5,6 @@
 #include <chrono>
 #include <random>
 #include <sstream>
-#include <stdexcept>
 #include <thread>
 
 namespace fg {
@@ -24,9 +23,7 @@ std::shared_ptr<const Assets> with_hold(const Assets& assets, double tolerance) 
   copy->hand = assets.hand;
   copy->world = assets.world;
   copy->poses = assets.poses;
-  for (const TaskEntry& entry : registered_tasks())
-    if (config.name == entry.name) copy->task = entry.make(config);
-  if (!copy->task) throw std::invalid_argument("unknown task " + config.name);
+  copy->task = make_task(std::move(config));
   return copy;
 }
 
