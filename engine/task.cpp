@@ -15,6 +15,14 @@ double rotation_angle_between(const Eigen::Quaterniond& a, const Eigen::Quaterni
   return 2.0 * std::acos(std::min(1.0, w));
 }
 
+Eigen::Vector3d box_goal_position(const Eigen::Vector3d& size, const Eigen::Vector3d& palm_normal,
+                                  const Goal& g) {
+  const Eigen::Matrix3d r = g.rotation.normalized().toRotationMatrix();
+  const double turned = 0.5 * size.dot((r.transpose() * palm_normal).cwiseAbs());
+  const double unturned = 0.5 * size.dot(palm_normal.cwiseAbs());
+  return g.offset + (turned - unturned) * palm_normal;
+}
+
 nlohmann::json Task::goal_json(const Goal& g) const {
   if (goal_kind() == GoalKind::kAngle) return {{"angle", g.angle}};
   return {{"quat", {g.rotation.w(), g.rotation.x(), g.rotation.y(), g.rotation.z()}},

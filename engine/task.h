@@ -143,6 +143,10 @@ class Task {
   /// shape (the viewer draws and picks a sphere of TaskConfig::object_radius or the hinged
   /// cylinder of angle_goal()).
   virtual const Eigen::Vector3d* box_size() const { return nullptr; }
+  /// Where a pose goal puts the object's centre (hand frame, from its start): the goal's offset
+  /// in the palm plane, raised along the palm normal for an object that rests higher in some
+  /// orientations than in its start's (the box; see box_goal_position).
+  virtual Eigen::Vector3d goal_position(const Goal& g) const { return g.offset; }
   /// The rolling and spinning resistance of the hand's contacts with the object.
   virtual ContactResistance contact_resistance() const { return {}; }
   /// How many faces a goal can name (`--goal-face`, a goals file's "face"); 0: none.
@@ -171,6 +175,13 @@ class Task {
 
 /// Angle (rad, in [0, pi]) of the rotation taking a to b: ||log(a^-1 b)|| (paper §4).
 double rotation_angle_between(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b);
+
+/// Where a box of edge lengths `size` (m, its own x, y, z) has its centre when it rests turned by
+/// the goal's rotation on the plane of `palm_normal` (unit, hand frame): the goal's offset raised
+/// by h(R) - h(I), h(R) = 1/2 sum_i size_i |n . R e_i| the box's half extent along n, so a box
+/// asked to stand on a narrow face is asked to be as high as it then is.
+Eigen::Vector3d box_goal_position(const Eigen::Vector3d& size, const Eigen::Vector3d& palm_normal,
+                                  const Goal& g);
 
 /// A uniformly random double in [0, 1) from the 53 high bits (same on every standard library).
 double uniform01(std::mt19937_64& rng);

@@ -68,6 +68,10 @@ Goal BoxTask::face_goal(int face) const {
   return g;
 }
 
+Eigen::Vector3d BoxTask::goal_position(const Goal& g) const {
+  return box_goal_position(size_, settings().goal.palm_normal, g);
+}
+
 std::unique_ptr<ObjectBody> BoxTask::build_object(const ObjectBuildContext& c) const {
   const TaskConfig& tc = config();
   dGeomID geom = dCreateBox(c.space, size_.x(), size_.y(), size_.z());

@@ -24,12 +24,16 @@ class BoxTask : public FreeBodyTask {
   std::unique_ptr<ObjectBody> build_object(const ObjectBuildContext& c) const override;
   int face_count() const override { return 6; }
   /// The goal that turns `face` (1..6) toward the viewer (goal.view_direction) by the shortest
-  /// rotation from the start, at the start position (callers check it against the goal range,
+  /// rotation from the start, with no offset in the palm plane (goal_position raises it to where
+  /// the box rests on that face; callers check it against the goal range,
   /// as any goal); throws std::invalid_argument for another face.
   Goal face_goal(int face) const override;
   /// Edge lengths along the box's own x, y, z (m; object.size).
   const Eigen::Vector3d& size() const { return size_; }
   const Eigen::Vector3d* box_size() const override { return &size_; }
+  /// The goal's offset raised to where the box rests in the goal's orientation (box_goal_position
+  /// with goal.palm_normal).
+  Eigen::Vector3d goal_position(const Goal& g) const override;
   /// The box's orientation: a cycle tips a box lying on one face differently from another.
   Eigen::Quaterniond library_orientation(const ObjectState& s) const override {
     return s.orientation;

@@ -107,6 +107,37 @@ TEST(BoxTask, AFaceGoalTurnsThatFaceTowardTheViewer) {
   EXPECT_THROW(task.face_goal(7), std::invalid_argument);
 }
 
+// A face goal asks for the box's centre where the box rests on the opposite face: half the edge
+// along the face's normal above the palm, so 1.5 cm (the start's 3 cm edge) plus 0.5 cm for faces
+// 2 and 5 (the 4 cm edge up) and 1 cm for faces 3 and 4 (the 5 cm edge up). A box standing in a
+// goal's place is at it, and its position error is measured from there.
+TEST(BoxTask, AFaceGoalAsksForTheHeightTheBoxRestsAt) {
+  const BoxTask task = shipped_box();
+  const Eigen::Vector3d up = task.settings().goal.palm_normal;
+  ASSERT_TRUE(up.isApprox(Eigen::Vector3d::UnitZ()));
+  const double lift[7] = {0, 0, 0.005, 0.010, 0.010, 0.005, 0};
+  for (int face = 1; face <= 6; ++face) {
+    const Goal g = task.face_goal(face);
+    EXPECT_LT((task.goal_position(g) - lift[face] * up).norm(), 1e-12) << face;
+    ObjectState standing;
+    standing.orientation = g.rotation;
+    standing.position = lift[face] * up;
+    EXPECT_NEAR(task.position_error(standing, g), 0, 1e-12) << face;
+    EXPECT_NEAR(task.goal_ratio(standing, g), 0, 1e-9) << face;
+  }
+  // Tilted 45 degrees about x the box stands on an edge: its half extent along z is
+  // (0.05 sin 45 + 0.03 cos 45) / 2, and an offset in the plane is kept as it is.
+  Goal tilted;
+  tilted.rotation = Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitX());
+  tilted.offset = Eigen::Vector3d(0.004, -0.003, 0);
+  const double edge = 0.5 * (0.05 + 0.03) * std::sqrt(0.5) - 0.015;
+  EXPECT_TRUE(
+      task.goal_position(tilted).isApprox(Eigen::Vector3d(0.004, -0.003, edge), 1e-12));
+  // The ball is the same everywhere: its goal is its offset.
+  const Assets ball = load_assets(kAssets, "ball");
+  EXPECT_EQ(ball.task->goal_position(tilted), tilted.offset);
+}
+
 TEST(BoxTask, AGoalsFileCanNameAFace) {
   const BoxTask task = shipped_box();
   const nlohmann::json face = {{"face", 3}, {"pos", {0.002, 0.001, 0}}};

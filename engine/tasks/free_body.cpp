@@ -102,7 +102,7 @@ double FreeBodyTask::rotation_error(const ObjectState& s, const Goal& g) const {
 }
 
 double FreeBodyTask::position_error(const ObjectState& s, const Goal& g) const {
-  return (s.position - g.offset).norm();
+  return (s.position - goal_position(g)).norm();
 }
 
 // Both parts must be within tolerance, as in the success test, so neither can be traded for the
@@ -186,7 +186,7 @@ Goal FreeBodyTask::default_goal() const {
 ObjectFeatures FreeBodyTask::policy_features(const ObjectState& s, const Goal& g) const {
   ObjectFeatures f;
   f.rotation = (s.orientation * g.rotation.conjugate()).normalized();
-  f.position = settings_.position_scale * (s.position - g.offset);
+  f.position = settings_.position_scale * (s.position - goal_position(g));
   return f;
 }
 

@@ -143,6 +143,7 @@ class CycleLibrary {
   /// The first record of the best sequence of up to `depth` recorded cycles from joint angles
   /// `q` and object state `s` for `goal` (a beam search over recorded outcomes), or none when
   /// the library is empty or no sequence is predicted to make fallback_margin of progress.
+  /// `goal.offset` is where the object's centre is wanted (Task::goal_position).
   std::optional<size_t> choose(const JointVector& q, const ObjectState& s, const Goal& goal) const;
   /// choose() from the simulation's current state.
   std::optional<size_t> choose(const Simulation& sim, const Goal& goal) const;

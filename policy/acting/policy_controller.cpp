@@ -23,7 +23,11 @@ GaitPoses stored_poses(const PolicyFile& policy, const HandModel& hand, const Si
   if (!policy.library.empty() && library.settle_speed > 0 &&
       sim.object_state().linear_velocity.norm() > library.settle_speed)
     return staying_poses(sim);
-  if (const std::optional<size_t> i = policy.library.choose(sim, goal))
+  // The library scores where a record leaves the object's centre against where the goal wants
+  // it, which for a box depends on the orientation asked for (Task::goal_position).
+  Goal target = goal;
+  target.offset = sim.task().goal_position(goal);
+  if (const std::optional<size_t> i = policy.library.choose(sim, target))
     return policy.library.record(*i).poses;
   // Near the goal, where the controller would not leave a hold (its resume_ratio) and no recorded
   // cycle is predicted to bring the object nearer, an untried k-NN action is a gamble with the

@@ -96,6 +96,7 @@ GizmoFrame gizmo_frame(const Simulation& sim) {
     f.max_offset = pose->max_offset;
     f.palm_normal = pose->palm_normal;
   }
+  if (const Eigen::Vector3d* size = task.box_size()) f.box_size = *size;
   if (angle) {
     f.object_height = angle->height;
     f.angle_min = angle->min;
@@ -134,7 +135,9 @@ Eigen::Isometry3d GoalGizmo::ghost_pose(const Goal& goal) const {
   Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
   p.linear() =
       H * goal.rotation.normalized().toRotationMatrix() * H.transpose() * frame_.start_rotation;
-  p.translation() = frame_.start_position + H * goal.offset;
+  // A zero box_size (the ball) leaves the offset as it is.
+  p.translation() =
+      frame_.start_position + H * box_goal_position(frame_.box_size, frame_.palm_normal, goal);
   return p;
 }
 

@@ -59,6 +59,9 @@ struct GizmoFrame {
   double max_rotation = M_PI / 2, max_offset = 0.01;
   /// Pose goal: offsets lie in the plane with this normal (hand frame).
   Eigen::Vector3d palm_normal = Eigen::Vector3d::UnitZ();
+  /// A box's edge lengths (m; zero for any other object): its ghost sits where the box rests in
+  /// the goal's orientation (box_goal_position, as the task's goal_position).
+  Eigen::Vector3d box_size = Eigen::Vector3d::Zero();
   /// Angle goal: the ring the goal marker slides on.
   Ring angle_ring;
 };

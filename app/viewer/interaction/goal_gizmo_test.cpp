@@ -201,5 +201,25 @@ TEST(BallGizmo, GoalsStayInThePalmPlane) {
   EXPECT_EQ(arrows, 2);
 }
 
+// The ghost box stands where the task asks for the box's centre: on its 4 x 3 face (face 3 up)
+// a centimetre above the start's centre along the palm normal, as the task's goal_position says.
+TEST(BoxGizmo, TheGhostStandsWhereTheBoxWouldRest) {
+  const Assets assets = load_assets(default_assets_dir(), "box");
+  Simulation sim(assets.hand, assets.world, *assets.task, assets.start_pose());
+  const GoalGizmo gizmo(gizmo_frame(sim));
+  const Eigen::Isometry3d hand = sim.hand_to_world();
+  for (int face = 1; face <= 6; ++face) {
+    Goal g = assets.task->face_goal(face);
+    g.offset = Eigen::Vector3d(0.003, -0.002, 0);
+    const Eigen::Vector3d want =
+        gizmo.frame().start_position + hand.linear() * assets.task->goal_position(g);
+    EXPECT_LT((gizmo.ghost_pose(g).translation() - want).norm(), 1e-12) << face;
+  }
+  const Goal up = assets.task->face_goal(3);
+  const Eigen::Vector3d rise = hand.linear().transpose() *
+                               (gizmo.ghost_pose(up).translation() - gizmo.frame().start_position);
+  EXPECT_NEAR(rise.z(), 0.01, 1e-12);
+}
+
 }  // namespace
 }  // namespace fg::viewer
