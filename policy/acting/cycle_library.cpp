@@ -88,6 +88,9 @@ LibraryTrainingParams load_library_training_params(const TaskConfig& task) {
   p.goals_per_sequence = static_cast<int>(l.at("goals_per_sequence").integer_in(1, 100000));
   p.tight_rounds = static_cast<int>(l.at("tight_rounds").integer_in(0, 1000));
   p.tight_hold = l.at("tight_hold").number_in(1e-6, M_PI);
+  p.pushed_rounds = static_cast<int>(l.at("pushed_rounds").integer_in(0, 1000));
+  p.push_rate = l.at("push_rate").number_in(0, 100);
+  p.push_impulse = l.at("push_impulse").number_in(0, 1);
   p.fallback_margin = l.at("training_fallback_margin").number_in(-1e6, 10);
   p.max_distance = l.at("training_max_distance").number_in(0, 1e6);
   return p;

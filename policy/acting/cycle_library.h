@@ -116,6 +116,13 @@ struct LibraryTrainingParams {
   /// tighter hold than the one trained for needs them.
   int tight_rounds = 0;
   double tight_hold = 0.05;
+  /// Then rounds of sequences as the sequential ones, with the object pushed at random (push_rate
+  /// per simulated second, push_impulse N s each, as `eval --perturb`): the library records
+  /// cycles from where a push, or a cycle gone wrong, leaves the object, off the paths its own
+  /// choices take. A cycle during which a push landed is not recorded.
+  int pushed_rounds = 0;
+  double push_rate = 1.0;
+  double push_impulse = 0.005;
   /// The rounds' fallback_margin and max_distance (CycleLibraryParams), in place of the
   /// scoring ones: with a margin of 0 a round explores, running the k-NN's untried action where
   /// no record is predicted to help, and its cycle becomes a record.

@@ -55,7 +55,9 @@ std::string LibraryTrainer::stage_name(int stage) const {
   const int sequential = stage - 1 - params_.rounds;
   if (sequential <= params_.sequential_rounds)
     return "sequential round " + std::to_string(sequential);
-  return "tight round " + std::to_string(sequential - params_.sequential_rounds);
+  const int tight = sequential - params_.sequential_rounds;
+  if (tight <= params_.tight_rounds) return "tight round " + std::to_string(tight);
+  return "pushed round " + std::to_string(tight - params_.tight_rounds);
 }
 
 PolicyFile LibraryTrainer::start(const CycleLibraryParams& library) const {
@@ -73,7 +75,7 @@ LibraryStage LibraryTrainer::run_stage(int stage, PolicyFile& policy) const {
   std::mt19937_64 rng(seed_ * 1000003ull + static_cast<uint64_t>(stage));
   std::vector<Goal> goals;
   for (int i = 0; i < goal_count; ++i) goals.push_back(assets_.task->sample_goal(rng));
-  const EvalParams eval = sections_.eval;
+  EvalParams eval = sections_.eval;
   // Training episodes never stay (policy/acting/policy_controller.h): a cycle that stays runs the
   // targets of the state it started from, which mean nothing from another state, so it is no
   // record to replay (measured: a library grown with stays did worse, README).
@@ -88,7 +90,12 @@ LibraryStage LibraryTrainer::run_stage(int stage, PolicyFile& policy) const {
   const PolicyFile& runner = stage <= 1 ? base_ : policy;
   const RefineParams refine = stage == 1 ? refine_ : RefineParams{};
   const bool sequential = stage >= 2 + params_.rounds;
-  const bool tight = stage >= 2 + params_.rounds + params_.sequential_rounds;
+  const int first_tight = 2 + params_.rounds + params_.sequential_rounds;
+  const bool tight = stage >= first_tight && stage < first_tight + params_.tight_rounds;
+  if (stage >= first_tight + params_.tight_rounds) {
+    eval.perturb = {params_.push_rate, params_.push_impulse};
+    eval.perturb_seed = seed_ * 1000003ull + static_cast<uint64_t>(stage);
+  }
   std::vector<std::vector<CycleRecord>> recorded;
   const std::vector<GoalResult> results =
       sequential
@@ -126,7 +133,10 @@ std::vector<GoalResult> LibraryTrainer::run_sequences(
       const auto last =
           goals.begin() + static_cast<std::ptrdiff_t>(std::min(goals.size(), (i + 1) * per));
       const std::vector<Goal> sequence(first, last);
-      done[i] = evaluate_sequential(assets, sections_, policy, sequence, p, 1, {}, &cycles[i]);
+      // Each sequence its own pushes (when the round pushes).
+      EvalParams own = p;
+      own.perturb_seed = p.perturb_seed * 1000003ull + i;
+      done[i] = evaluate_sequential(assets, sections_, policy, sequence, own, 1, {}, &cycles[i]);
     }
   };
   std::vector<std::thread> pool;

@@ -46,11 +46,13 @@ class LibraryTrainer {
   /// As above, reading the task file's sections first (callers with only the assets).
   LibraryTrainer(const Assets& assets, const PolicyFile& base, LibraryTrainingParams params,
                  RefineParams refine, int threads, uint64_t seed);
-  /// Number of stages: base, planner, the rounds, the sequential rounds, then the tight ones.
+  /// Number of stages: base, planner, the rounds, the sequential rounds, the tight ones, then
+  /// the pushed ones.
   int stages() const {
-    return 2 + params_.rounds + params_.sequential_rounds + params_.tight_rounds;
+    return 2 + params_.rounds + params_.sequential_rounds + params_.tight_rounds +
+           params_.pushed_rounds;
   }
-  /// "base", "planner", "round N", "sequential round N", "tight round N".
+  /// "base", "planner", "round N", "sequential round N", "tight round N", "pushed round N".
   std::string stage_name(int stage) const;
   /// The policy a run starts from: the base with an empty library scored by `library`.
   PolicyFile start(const CycleLibraryParams& library) const;

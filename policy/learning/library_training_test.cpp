@@ -20,6 +20,8 @@ LibraryTrainingParams tiny_run() {
   p.goals_per_sequence = 2;
   p.tight_rounds = 1;
   p.tight_hold = 0.02;
+  p.pushed_rounds = 1;
+  p.push_rate = 2;
   return p;
 }
 
@@ -45,10 +47,11 @@ TEST(LibraryTraining, StagesAddTheirCyclesTheSameForAnyThreadCount) {
   std::vector<CycleRecord> records[2];
   for (int threads : {1, 2}) {
     const LibraryTrainer trainer(assets, base, tiny_run(), tiny_planner(), threads, 3);
-    ASSERT_EQ(trainer.stages(), 5);
+    ASSERT_EQ(trainer.stages(), 6);
     EXPECT_EQ(trainer.stage_name(2), "round 1");
     EXPECT_EQ(trainer.stage_name(3), "sequential round 1");
     EXPECT_EQ(trainer.stage_name(4), "tight round 1");
+    EXPECT_EQ(trainer.stage_name(5), "pushed round 1");
     PolicyFile policy = trainer.start(CycleLibraryParams{});
     size_t before_round = 0;
     for (int stage = 0; stage < trainer.stages(); ++stage) {
@@ -83,6 +86,7 @@ TEST(LibraryTraining, ATightRoundHoldsWithinItsOwnTolerance) {
   p.base_goals = 0;
   p.planner_goals = 0;
   p.rounds = 0;
+  p.pushed_rounds = 0;
   int records[2];
   for (int tight : {0, 1}) {
     p.sequential_rounds = 1 - tight;
@@ -115,6 +119,33 @@ TEST(LibraryTraining, AnEpisodesRecordsChainEndToStart) {
   EXPECT_LE(static_cast<int>(cycles.size()), r[0].cycles + 1);
   for (size_t i = 1; i < cycles.size(); ++i)
     EXPECT_LT((cycles[i].q - cycles[i - 1].q_end).cwiseAbs().maxCoeff(), 1e-12) << i;
+}
+
+// A cycle that a push landed in did not do what its poses do, so it is no record: pushed about
+// five times a second, an episode keeps fewer records than it ran cycles, while unpushed it keeps
+// one per cycle (the unfinished last one forgotten).
+TEST(LibraryTraining, APushedCycleIsNotRecorded) {
+  const Assets assets = load_assets(FG_ASSETS_DIR, "ball");
+  const PolicyFile base = base_policy(assets);
+  Goal far;
+  far.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(2.8, Eigen::Vector3d(1, 1, 0).normalized()));
+  for (const double rate : {0.0, 5.0}) {
+    EvalParams eval = load_eval_params(assets.task->config());
+    eval.seconds = 2;
+    eval.perturb = {rate, 0.001};
+    std::vector<std::vector<CycleRecord>> recorded;
+    const std::vector<GoalResult> r = evaluate_goals(assets, base, {far}, eval, 1, {}, &recorded);
+    ASSERT_EQ(recorded.size(), 1u);
+    ASSERT_FALSE(r[0].dropped);
+    ASSERT_GE(r[0].cycles, 4);
+    if (rate == 0) {
+      EXPECT_EQ(r[0].pushes, 0);
+      EXPECT_EQ(static_cast<int>(recorded[0].size()), r[0].cycles);
+    } else {
+      EXPECT_GE(r[0].pushes, 3);
+      EXPECT_LT(static_cast<int>(recorded[0].size()), r[0].cycles);
+    }
+  }
 }
 
 }  // namespace

@@ -55,7 +55,8 @@ GoalResult run_goal(const Assets& assets, const TaskSections& sections, const Ac
   bool inside = false;
   // A dropped ball stays dropped: the episode's outcome is known.
   for (int i = 0; i < steps && !episode.stats().dropped; ++i) {
-    perturber.before_step(episode.sim());
+    // A cycle that was pushed did not do what its poses do: it is no record.
+    if (perturber.before_step(episode.sim())) recorder.abandon();
     episode.step();
     recorder.after_step(episode);
     const bool now = within_tolerance(task, p, episode.sim().object_state(), goal);
@@ -153,7 +154,7 @@ GoalResult run_sequential_goal(Episode& episode, PolicyDriver& driver, Perturber
   double inside_since = -1;
   const int steps = static_cast<int>(std::lround(p.seconds / episode.sim().dt()));
   for (int i = 0; i < steps && !episode.stats().dropped; ++i) {
-    perturber.before_step(episode.sim());
+    if (perturber.before_step(episode.sim()) && recorder) recorder->abandon();
     episode.step();
     if (recorder) recorder->after_step(episode);
     if (within_tolerance(task, p, episode.sim().object_state(), goal)) {
