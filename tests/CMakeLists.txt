@@ -57,6 +57,11 @@ add_test(NAME report_test
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(report_test PROPERTIES TIMEOUT 120)
 
+# scripts/replay_spread.py reads the shipped ball library whole and refuses what is not one.
+add_test(NAME replay_spread_test
+         COMMAND ${FG_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/replay_spread_test.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(replay_spread_test PROPERTIES TIMEOUT 120)
+
 # mpirun -np 3 on localhost: train and eval equal one process; a killed rank ends the job and
 # --resume finishes it (only with MPI and its launcher).
 if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
