@@ -71,8 +71,9 @@ LibraryStage LibraryTrainer::run_stage(int stage, PolicyFile& policy) const {
   const int goal_count = stage == 0   ? params_.base_goals
                          : stage == 1 ? params_.planner_goals
                                       : params_.goals_per_round;
-  // Each stage has its own goals, from (seed, stage) alone.
-  std::mt19937_64 rng(seed_ * 1000003ull + static_cast<uint64_t>(stage));
+  // Each stage has its own goals (and pushes), from (seed, stage) alone.
+  const uint64_t stage_seed = seed_ * 1000003ull + static_cast<uint64_t>(stage);
+  std::mt19937_64 rng(stage_seed);
   std::vector<Goal> goals;
   for (int i = 0; i < goal_count; ++i) goals.push_back(assets_.task->sample_goal(rng));
   EvalParams eval = sections_.eval;
@@ -94,7 +95,7 @@ LibraryStage LibraryTrainer::run_stage(int stage, PolicyFile& policy) const {
   const bool tight = stage >= first_tight && stage < first_tight + params_.tight_rounds;
   if (stage >= first_tight + params_.tight_rounds) {
     eval.perturb = {params_.push_rate, params_.push_impulse};
-    eval.perturb_seed = seed_ * 1000003ull + static_cast<uint64_t>(stage);
+    eval.perturb_seed = stage_seed;
   }
   std::vector<std::vector<CycleRecord>> recorded;
   const std::vector<GoalResult> results =
